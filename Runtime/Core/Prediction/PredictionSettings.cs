@@ -11,6 +11,9 @@ namespace Touchdown
         /// <summary>How the path is generated. Default <see cref="MotionModel.FixedStep"/> (matches Unity physics).</summary>
         public MotionModel Model;
 
+        /// <summary>Collision detection mode the fixed-step model predicts (Unity's <c>Rigidbody2D.collisionDetectionMode</c>). Default <see cref="CollisionDetection.Continuous"/>.</summary>
+        public CollisionDetection CollisionDetection;
+
         /// <summary>Physics step h used by <see cref="MotionModel.FixedStep"/> (seconds; Unity's <c>Time.fixedDeltaTime</c>). Default 0.02.</summary>
         public float FixedDeltaTime;
 
@@ -52,6 +55,7 @@ namespace Touchdown
         public static PredictionSettings Default => new PredictionSettings
         {
             Model = MotionModel.FixedStep,
+            CollisionDetection = CollisionDetection.Continuous,
             FixedDeltaTime = 0.02f,
             TimeStep = 0.02f,
             MaxSteps = 500,
@@ -91,6 +95,8 @@ namespace Touchdown
         {
             if (Model != MotionModel.FixedStep && Model != MotionModel.Analytic && Model != MotionModel.Paper)
                 return SettingsProblem.UnknownModel;
+            if (CollisionDetection != CollisionDetection.Continuous && CollisionDetection != CollisionDetection.Discrete)
+                return SettingsProblem.UnknownCollisionDetection;
             if (!InRange(FixedDeltaTime, PredictionLimits.MinTimeStep, PredictionLimits.MaxTimeStep))
                 return SettingsProblem.FixedDeltaTime;
             if (!InRange(TimeStep, PredictionLimits.MinTimeStep, PredictionLimits.MaxTimeStep))

@@ -38,5 +38,8 @@ namespace Touchdown
 
         /// <summary>A rise or fall gravity multiplier is NaN or outside [0, <see cref="PredictionLimits.MaxGravityMultiplier"/>].</summary>
         GravityMultiplier,
+
+        /// <summary><see cref="PredictionSettings.CollisionDetection"/> is not a defined <see cref="Touchdown.CollisionDetection"/>.</summary>
+        UnknownCollisionDetection,
     }
 }

@@ -151,6 +151,7 @@ namespace Touchdown.Tests
             }
             Assert.That(PredictionSettings.Default.Validate(), Is.EqualTo(SettingsProblem.None));
             Expect(SettingsProblem.UnknownModel, b => b.Value.Model = (MotionModel)42);
+            Expect(SettingsProblem.UnknownCollisionDetection, b => b.Value.CollisionDetection = (CollisionDetection)7);
             Expect(SettingsProblem.TimeStep, b => b.Value.TimeStep = 0f);
             Expect(SettingsProblem.MaxTime, b => b.Value.MaxTime = 0f);
             Expect(SettingsProblem.MaxTime, b => b.Value.MaxTime = PredictionLimits.MaxPredictionTime * 2f);
