@@ -88,14 +88,14 @@ namespace Touchdown.Box2D.Tests
         }
 
         [Test]
-        public void ShapeCast_StopsOneSlopInsideTheSummedRadii()
+        public void ShapeCast_StopsOnePolygonRadiusInsideTheSummedRadii()
         {
-            // b2ShapeCast targets a core distance of max(slop, rA + rB − slop), within half a slop.
+            // b2ShapeCast targets a core distance σ = max(b2_polygonRadius, rA + rB − b2_polygonRadius), within half a slop.
             var ground = B2Geometry.MakeProxy(new[] { new Vector2(-5f, 0f), new Vector2(5f, 0f) }, B2ShapeDef.PolygonRadius);
             var ball = B2Geometry.MakeProxy(new[] { Vector2.Zero }, 0.5f);
             bool hit = B2Geometry.ShapeCast(ground, B2Geometry.Transform(Vector2.Zero), ball, B2Geometry.Transform(new Vector2(0f, 3f)), new Vector2(0f, -4f), out var o);
             Assert.That(hit, Is.True);
-            float travelled = 3f - (0.5f + B2ShapeDef.PolygonRadius - k_Slop);
+            float travelled = 3f - (0.5f + B2ShapeDef.PolygonRadius - B2ShapeDef.PolygonRadius);
             Assert.That(o.Lambda * 4f, Is.EqualTo(travelled).Within(0.5f * k_Slop));
             Assert.That(o.Ny, Is.EqualTo(1f).Within(1e-4f));
         }
