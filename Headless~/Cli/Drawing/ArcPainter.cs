@@ -14,17 +14,17 @@ namespace Touchdown.Cli
 
         public static void PaintPaths(Svg svg, Viewport view, List<ModelRun> runs)
         {
-            for (int m = runs.Count - 1; m >= 0; m--) // paper under analytic under fixed-step
+            foreach (ModelRun run in InDrawingOrder(runs))
             {
-                ModelRun run = runs[m];
                 if (run.PathCount < 1) continue;
                 var pixels = new Vector2[run.PathCount];
                 for (int i = 0; i < run.PathCount; i++) pixels[i] = view.ToPixel(run.Path[i]);
-                svg.Poly(pixels, pixels.Length, false, ModelStyle.Stroke(run.Model));
+                foreach (Vector2[] piece in ViewClip.Polyline(view, Slice(run.Path, run.PathCount), false))
+                    svg.Poly(piece, piece.Length, false, ModelStyle.Stroke(run.Model));
                 // The last path point is the contact (or the last position searched), not a sample.
                 int samples = run.Hit ? pixels.Length - 1 : pixels.Length;
                 for (int i = 0; i < samples; i++)
-                    svg.Circle(pixels[i], ModelStyle.DotRadius(run.Model), ModelStyle.Dot(run.Model));
+                    if (view.Contains(pixels[i])) svg.Circle(pixels[i], ModelStyle.DotRadius(run.Model), ModelStyle.Dot(run.Model));
             }
         }
 
@@ -46,26 +46,70 @@ namespace Touchdown.Cli
             svg.Circle(start, 3.5, "fill=\"#333\"");
         }
 
-        /// <summary>Body outlines at contact, landing markers, normals and labels; labels avoid <paramref name="obstacles"/> (pixel rectangles x, y, width, height).</summary>
-        public static void PaintContacts(Svg svg, Viewport view, Scenario scenario, List<ModelRun> runs, List<Vector4> obstacles)
+        /// <summary>
+        /// Body outlines at contact, landing markers, normals and labels; labels avoid <paramref name="obstacles"/> (pixel rectangles
+        /// x, y, width, height) and the drawn <paramref name="terrain"/>. Contact rings nest (fixed-step smallest, drawn last) so
+        /// coinciding contacts all stay visible; coinciding normals are drawn once.
+        /// </summary>
+        public static void PaintContacts(Svg svg, Viewport view, Scenario scenario, List<ModelRun> runs, List<Vector4> obstacles, TerrainPixels terrain)
         {
-            foreach (ModelRun run in runs)
+            var normals = new List<(Vector2 Point, Vector2 Normal)>();
+            foreach (ModelRun run in InDrawingOrder(runs))
             {
                 if (!run.Hit) continue;
                 string color = ModelStyle.Color(run.Model);
                 Body(svg, view, scenario.Body.Shape, run.Result.BodyPosition, "fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.3\"");
-                Vector2 p = view.ToPixel(run.Result.Point);
-                svg.Arrow(p, p + Viewport.Direction(run.Result.Normal) * k_NormalPixels, color, 1.8);
-                svg.Circle(p, 5.5, "fill=\"#fff\" fill-opacity=\"0.7\" stroke=\"" + color + "\" stroke-width=\"2\"");
+                Vector2 p = view.ToPixel(run.Result.Point), n = Viewport.Direction(run.Result.Normal);
+                bool seen = false;
+                foreach ((Vector2 Point, Vector2 Normal) o in normals)
+                    seen |= Vector2.Distance(o.Point, p) < 4f && Vector2.Dot(o.Normal, n) > 0.999f;
+                if (!seen) normals.Add((p, n));
             }
-            Labels(svg, view, runs, obstacles);
+            foreach ((Vector2 p, Vector2 n) in normals)
+                Normal(svg, p, n);
+            foreach (ModelRun run in InDrawingOrder(runs))
+            {
+                if (!run.Hit) continue;
+                svg.Circle(view.ToPixel(run.Result.Point), ModelStyle.RingRadius(run.Model),
+                    "fill=\"none\" stroke=\"" + ModelStyle.Color(run.Model) + "\" stroke-width=\"2\"");
+            }
+            Labels(svg, view, runs, obstacles, terrain);
+        }
+
+        /// <summary>
+        /// A surface normal at contact <paramref name="p"/> (pixels): a dark arrow with a white halo, a short stroke along the surface
+        /// and a right-angle mark between them, so it reads as perpendicular to the surface even where the arc arrives along it.
+        /// </summary>
+        static void Normal(Svg svg, Vector2 p, Vector2 n)
+        {
+            var along = new Vector2(-n.Y, n.X);
+            svg.Line(p - along * 16f, p + along * 16f, "stroke=\"#333\" stroke-width=\"1.4\"");
+            svg.Poly(new[] { p + along * 7f, p + along * 7f + n * 7f, p + n * 7f }, 3, false, "fill=\"none\" stroke=\"#333\" stroke-width=\"1\"");
+            svg.Line(p, p + n * (k_NormalPixels - 6f), "stroke=\"#fff\" stroke-width=\"5\" stroke-opacity=\"0.9\"");
+            svg.Arrow(p, p + n * k_NormalPixels, "#333", 1.8);
+        }
+
+        /// <summary>Analytic first, then paper on it (their samples coincide at equal steps), the default fixed-step model on top.</summary>
+        static IEnumerable<ModelRun> InDrawingOrder(List<ModelRun> runs)
+        {
+            foreach (MotionModel model in new[] { MotionModel.Analytic, MotionModel.Paper, MotionModel.FixedStep })
+                foreach (ModelRun run in runs)
+                    if (run.Model == model) yield return run;
+        }
+
+        static Vector2[] Slice(Vector2[] points, int count)
+        {
+            if (count == points.Length) return points;
+            var slice = new Vector2[count];
+            Array.Copy(points, slice, count);
+            return slice;
         }
 
         /// <summary>
         /// Time-to-land labels: runs landing within 60 px of each other share one block of lines, placed beyond the tip of
         /// the normal arrow and to the side away from the incoming arc, kept inside the plot and off earlier blocks, with a leader line.
         /// </summary>
-        static void Labels(Svg svg, Viewport view, List<ModelRun> runs, List<Vector4> obstacles)
+        static void Labels(Svg svg, Viewport view, List<ModelRun> runs, List<Vector4> obstacles, TerrainPixels terrain)
         {
             var pathPixels = new List<Vector2>();
             foreach (ModelRun run in runs)
@@ -96,7 +140,7 @@ namespace Touchdown.Cli
             var placed = new List<LabelBlock>();
             foreach (LabelBlock block in blocks)
             {
-                block.Place(view, placed, pathPixels, obstacles);
+                block.Place(view, placed, pathPixels, obstacles, terrain);
                 placed.Add(block);
                 svg.Line(block.Contact, block.NearestEdgePoint(block.Contact), "stroke=\"#999\" stroke-width=\"0.8\"");
                 svg.Rect(block.Left - 3, block.Top - 2, block.Width + 6, block.Height + 4, "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#ccc\" rx=\"3\"");
@@ -110,7 +154,7 @@ namespace Touchdown.Cli
         }
 
         /// <summary>The body's probe shape centred on a world position (nothing for a point body).</summary>
-        static void Body(Svg svg, Viewport view, ProbeShape shape, Vector2 centre, string attributes)
+        public static void Body(Svg svg, Viewport view, ProbeShape shape, Vector2 centre, string attributes)
         {
             Vector2 c = view.ToPixel(centre);
             double s = view.Scale;

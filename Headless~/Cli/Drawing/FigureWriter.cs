@@ -3,7 +3,7 @@ using System.Collections.Generic;
 
 namespace Touchdown.Cli
 {
-    /// <summary>Lays out one panel per scenario in a grid (up to three columns) and writes the whole SVG document.</summary>
+    /// <summary>Lays out one panel per scenario in a grid (up to three columns, a short last row centred) and writes the whole SVG document.</summary>
     internal static class FigureWriter
     {
         const double k_Gap = 12;
@@ -18,7 +18,7 @@ namespace Touchdown.Cli
 
         public static string Render(List<ScenePanel> panels, string source)
         {
-            int columns = panels.Count <= 1 ? 1 : panels.Count <= 4 ? 2 : 3;
+            int columns = panels.Count <= 3 ? Math.Max(1, panels.Count) : panels.Count == 4 ? 2 : 3;
             int rows = (panels.Count + columns - 1) / columns;
             double width = k_Gap + columns * (PanelRenderer.Width + k_Gap);
             double height = k_Gap + rows * (PanelRenderer.Height + k_Gap) + k_Footer;
@@ -30,7 +30,9 @@ namespace Touchdown.Cli
             svg.Rect(0, 0, width, height, "fill=\"#f3f3f6\"");
             for (int i = 0; i < panels.Count; i++)
             {
-                double x = k_Gap + (i % columns) * (PanelRenderer.Width + k_Gap);
+                // A short last row is centred, so no empty cell is left at its end.
+                int inRow = Math.Min(columns, panels.Count - i / columns * columns);
+                double x = k_Gap + (columns - inRow) * (PanelRenderer.Width + k_Gap) / 2 + (i % columns) * (PanelRenderer.Width + k_Gap);
                 double y = k_Gap + (i / columns) * (PanelRenderer.Height + k_Gap);
                 PanelRenderer.Paint(svg, panels[i], x, y, i);
             }

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 
 namespace Touchdown.Cli
 {
@@ -14,12 +15,15 @@ namespace Touchdown.Cli
             return (norm < 1.5 ? 1 : norm < 3.5 ? 2 : norm < 7.5 ? 5 : 10) * magnitude;
         }
 
+        /// <summary>Most grid lines drawn per axis; a view far from the origin still gets about 10 (see <see cref="Ticks"/>).</summary>
+        public const int MaxTicks = 40;
+
         public static void Paint(Svg svg, Viewport view)
         {
             double step = NiceStep(Math.Max(view.MaxX - view.MinX, view.MaxY - view.MinY), 10);
             int decimals = Math.Max(0, (int)-Math.Floor(Math.Log10(step) + 1e-9));
             double bottom = view.Top + view.Height, right = view.Left + view.Width;
-            for (double x = Math.Ceiling(view.MinX / step) * step; x <= view.MaxX; x += step)
+            foreach (double x in Ticks(view.MinX, view.MaxX, step))
             {
                 float px = view.PixelX(x);
                 bool axis = Math.Abs(x) < step * 1e-6;
@@ -27,7 +31,7 @@ namespace Touchdown.Cli
                     + "\" class=\"" + (axis ? "axis" : "grid") + "\"/>");
                 svg.Text(px, bottom + 14, Svg.Label(x, decimals), "class=\"tick\" text-anchor=\"middle\"");
             }
-            for (double y = Math.Ceiling(view.MinY / step) * step; y <= view.MaxY; y += step)
+            foreach (double y in Ticks(view.MinY, view.MaxY, step))
             {
                 float py = view.PixelY(y);
                 bool axis = Math.Abs(y) < step * 1e-6;
@@ -38,6 +42,27 @@ namespace Touchdown.Cli
             svg.Text(right, bottom + 28, "x (m)", "class=\"tick\" text-anchor=\"end\"");
             double yLabelX = view.Left - 44, yLabelY = view.Top + view.Height / 2;
             svg.Text(yLabelX, yLabelY, "y (m)", "class=\"tick\" text-anchor=\"middle\" transform=\"rotate(-90 " + Svg.N(yLabelX) + " " + Svg.N(yLabelY) + ")\"");
+        }
+
+        /// <summary>
+        /// The tick values k·step in [min, max], from the integer index k rather than by adding step (x += step stops moving once
+        /// |x|/step passes 2^53), at most <see cref="MaxTicks"/> of them, and only values that differ from the one before (far
+        /// from the origin, neighbouring k can round to the same double).
+        /// </summary>
+        public static List<double> Ticks(double min, double max, double step)
+        {
+            var ticks = new List<double>();
+            if (!(step > 0) || double.IsInfinity(min) || double.IsInfinity(max) || double.IsNaN(min) || double.IsNaN(max))
+                return ticks;
+            double first = Math.Ceiling(min / step);
+            for (int k = 0; k < MaxTicks; k++)
+            {
+                double x = (first + k) * step;
+                if (x > max) break;
+                if (ticks.Count > 0 && x <= ticks[ticks.Count - 1]) continue;
+                ticks.Add(x);
+            }
+            return ticks;
         }
     }
 }

@@ -21,9 +21,9 @@ namespace Touchdown.Cli
 
         /// <summary>
         /// Tries spots beyond the normal arrow's tip on either side, and beside the contact, and keeps the one that hides
-        /// the fewest path points without covering an earlier block or <paramref name="obstacles"/>, preferring near spots.
+        /// the fewest path points without covering an earlier block, <paramref name="obstacles"/> or terrain, preferring near spots.
         /// </summary>
-        public void Place(Viewport view, List<LabelBlock> earlier, List<Vector2> pathPixels, List<Vector4> obstacles)
+        public void Place(Viewport view, List<LabelBlock> earlier, List<Vector2> pathPixels, List<Vector4> obstacles, TerrainPixels terrain)
         {
             int chars = 0;
             foreach (ModelRun run in Runs) chars = Math.Max(chars, Text(run).Length);
@@ -39,7 +39,7 @@ namespace Touchdown.Cli
                         : Contact + Side * sign * (Width / 2 + 30f) + Normal * (Height / 2 + 8f);
                     Left = (float)Math.Min(Math.Max(centre.X - Width / 2, view.Left + 6), view.Left + view.Width - Width - 6);
                     Top = (float)Math.Min(Math.Max(centre.Y - Height / 2, view.Top + 6), view.Top + view.Height - Height - 6);
-                    float score = Score(earlier, pathPixels, obstacles) + Math.Abs(distance) * 0.05f + (sign < 0 ? 2f : 0f);
+                    float score = Score(earlier, pathPixels, obstacles, terrain) + Math.Abs(distance) * 0.05f + (sign < 0 ? 2f : 0f);
                     if (score < bestScore)
                     {
                         bestScore = score;
@@ -55,13 +55,14 @@ namespace Touchdown.Cli
         public Vector2 NearestEdgePoint(Vector2 p) =>
             new Vector2(Math.Min(Math.Max(p.X, Left - 3), Left + Width + 3), Math.Min(Math.Max(p.Y, Top - 2), Top + Height + 2));
 
-        float Score(List<LabelBlock> earlier, List<Vector2> pathPixels, List<Vector4> obstacles)
+        float Score(List<LabelBlock> earlier, List<Vector2> pathPixels, List<Vector4> obstacles, TerrainPixels terrain)
         {
             float score = 0;
             foreach (LabelBlock o in earlier)
                 if (Overlaps(o.Left, o.Top, o.Width, o.Height)) score += 1000;
             foreach (Vector4 o in obstacles)
                 if (Overlaps(o.X, o.Y, o.Z, o.W)) score += 1000;
+            score += 60 * terrain.Covered(Left - 3, Top - 2, Width + 6, Height + 4);
             foreach (Vector2 p in pathPixels)
                 if (p.X > Left - 6 && p.X < Left + Width + 6 && p.Y > Top - 6 && p.Y < Top + Height + 6) score += 10;
             if (Contact.X > Left - 10 && Contact.X < Left + Width + 10 && Contact.Y > Top - 10 && Contact.Y < Top + Height + 10) score += 500;

@@ -24,6 +24,10 @@ namespace Touchdown.Cli
         public static double DotRadius(MotionModel model) =>
             model == MotionModel.FixedStep ? 1.9 : model == MotionModel.Analytic ? 2.6 : 3.4;
 
+        /// <summary>Radius of the contact ring (pixels): nested, so rings at the same contact are all seen.</summary>
+        public static double RingRadius(MotionModel model) =>
+            model == MotionModel.FixedStep ? 4.5 : model == MotionModel.Analytic ? 7 : 9.5;
+
         /// <summary>Paper samples are hollow rings round the others' dots.</summary>
         public static string Dot(MotionModel model) => model == MotionModel.Paper
             ? "fill=\"none\" stroke=\"" + Color(model) + "\" stroke-width=\"1.2\""

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Numerics;
 
 namespace Touchdown.Cli
@@ -35,18 +36,19 @@ namespace Touchdown.Cli
             svg.Rect(k_PlotLeft, k_PlotTop, k_PlotWidth, k_PlotHeight, "fill=\"#fbfbfd\"");
             GridPainter.Paint(svg, view);
             svg.Raw("<g clip-path=\"url(#" + clip + ")\">");
-            TerrainPainter.Paint(svg, view, s);
+            TerrainPixels terrain = TerrainPainter.Paint(svg, view, s);
             ArcPainter.PaintPaths(svg, view, panel.Runs);
             ArcPainter.PaintLaunch(svg, view, s);
-            var badge = new Vector4((float)(k_PlotLeft + k_PlotWidth - 64), (float)k_PlotTop, 64f, 84f);
-            ArcPainter.PaintContacts(svg, view, s, panel.Runs, new System.Collections.Generic.List<Vector4> { badge });
+            Vector2 badge = GravityCorner(view, panel, terrain);
+            var obstacles = new List<Vector4> { new Vector4(badge.X - 30, badge.Y - 30, 60f, 84f) };
+            ArcPainter.PaintContacts(svg, view, s, panel.Runs, obstacles, terrain);
             svg.Raw("</g>");
             svg.Rect(k_PlotLeft, k_PlotTop, k_PlotWidth, k_PlotHeight, "fill=\"none\" stroke=\"#888\"");
-            Gravity(svg, s);
+            Gravity(svg, s, badge);
             LegendPainter.Paint(svg, 20, k_PlotTop + k_PlotHeight + 44, panel.Runs);
+            string outline = s.Body.Shape.Kind == ProbeKind.Point ? "" : " Dashed outline: body at launch; solid: at contact.";
             svg.Text(20, k_PlotTop + k_PlotHeight + 44 + 3 * LegendPainter.RowHeight + 4,
-                "Dots: samples (fixed-step: physics steps). Rings: contacts, arrows: surface normals. Dashed outline: body at launch; solid: at contact.",
-                "class=\"tick\"");
+                "Dots: samples (fixed-step: physics steps). Rings: contacts, arrows: surface normals." + outline, "class=\"tick\"");
             svg.Raw("</g>");
         }
 
@@ -77,15 +79,43 @@ namespace Touchdown.Cli
             }
             double size = Math.Max(Math.Max(focus.Width, focus.Height), 2.0);
             WorldBox view = focus.Grown(0.08 * size + 0.3);
-            view.Include(TerrainPainter.Bounds(s).Intersect(focus.Grown(0.6 * size)));
-            return view;
+            view.Include(TerrainPainter.BoundsWithin(s, focus.Grown(0.75 * size)));
+            // Terrain included above may end on the window's edge: a margin keeps a floor or ceiling inside the frame.
+            return view.Grown(0.04 * Math.Max(view.Width, view.Height));
         }
 
-        /// <summary>A gravity arrow in the plot's top-right corner.</summary>
-        static void Gravity(Svg svg, Scenario s)
+        /// <summary>
+        /// The centre (pixels) of the gravity badge: the plot corner whose badge area covers the least terrain and fewest path
+        /// points, top right first.
+        /// </summary>
+        static Vector2 GravityCorner(Viewport view, ScenePanel panel, TerrainPixels terrain)
+        {
+            float left = (float)(k_PlotLeft + 34), right = (float)(k_PlotLeft + k_PlotWidth - 34);
+            float top = (float)(k_PlotTop + 34), bottom = (float)(k_PlotTop + k_PlotHeight - 56);
+            Vector2 best = new Vector2(right, top);
+            float bestScore = float.PositiveInfinity;
+            foreach (Vector2 c in new[] { new Vector2(right, top), new Vector2(left, top), new Vector2(right, bottom), new Vector2(left, bottom) })
+            {
+                float score = 10 * terrain.Covered(c.X - 30, c.Y - 30, 60, 84) + (c.X == left ? 1 : 0) + (c.Y == bottom ? 2 : 0);
+                foreach (ModelRun run in panel.Runs)
+                    for (int i = 0; i < run.PathCount; i++)
+                    {
+                        Vector2 p = view.ToPixel(run.Path[i]);
+                        if (Math.Abs(p.X - c.X) < 34 && p.Y > c.Y - 34 && p.Y < c.Y + 54) score += 3;
+                    }
+                if (score < bestScore)
+                {
+                    bestScore = score;
+                    best = c;
+                }
+            }
+            return best;
+        }
+
+        /// <summary>A gravity arrow in a badge centred at <paramref name="centre"/> (pixels), its magnitude under it.</summary>
+        static void Gravity(Svg svg, Scenario s, Vector2 centre)
         {
             Vector2 g = s.Gravity * s.Body.GravityScale;
-            var centre = new Vector2((float)(k_PlotLeft + k_PlotWidth - 34), (float)(k_PlotTop + 34));
             svg.Circle(centre, 26, "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#bbb\"");
             if (g.Length() > 0)
             {
@@ -95,9 +125,9 @@ namespace Touchdown.Cli
             svg.Text(centre.X, centre.Y + 42, "g " + Svg.Label(g.Length(), 2), "class=\"small\" text-anchor=\"middle\" fill=\"#444\"");
         }
 
-        static System.Collections.Generic.List<string> Wrap(string text, int width)
+        static List<string> Wrap(string text, int width)
         {
-            var lines = new System.Collections.Generic.List<string>();
+            var lines = new List<string>();
             while (text.Length > width)
             {
                 int cut = text.LastIndexOf(' ', width);

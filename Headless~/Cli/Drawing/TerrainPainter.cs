@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Numerics;
 
 namespace Touchdown.Cli
@@ -6,34 +7,46 @@ namespace Touchdown.Cli
     /// <summary>
     /// Draws the terrain: filled solids (box, circle, polygon) and edge chains as thick lines; a one-sided chain gets
     /// hatching on its solid side (the right of its direction of travel), which is the side a body cannot come from.
+    /// Only what the view shows is written (<see cref="ViewClip"/>), and the drawn pixels are returned as
+    /// <see cref="TerrainPixels"/> so labels and badges can keep off the terrain.
     /// </summary>
     internal static class TerrainPainter
     {
         const string k_Solid = "fill=\"#ddd0b3\" stroke=\"#5a4630\" stroke-width=\"1.5\" stroke-linejoin=\"round\"";
         const string k_Edge = "fill=\"none\" stroke=\"#5a4630\" stroke-width=\"3\" stroke-linejoin=\"round\" stroke-linecap=\"round\"";
 
-        public static void Paint(Svg svg, Viewport view, Scenario scenario)
+        public static TerrainPixels Paint(Svg svg, Viewport view, Scenario scenario)
         {
+            var drawn = new TerrainPixels();
             foreach (TerrainSpec shape in scenario.Terrain)
             {
                 switch (shape.Kind)
                 {
                     case TerrainKind.Circle:
-                        svg.Circle(view.ToPixel(shape.Center), shape.Radius * view.Scale, k_Solid);
+                        Vector2 c = view.ToPixel(shape.Center);
+                        double r = shape.Radius * view.Scale;
+                        if (!IsNear(view, c, r)) break;
+                        svg.Circle(c, r, k_Solid);
+                        drawn.Circles.Add(new Vector3(c, (float)r));
                         break;
                     case TerrainKind.Box:
-                        Vector2[] corners = BoxCorners(shape);
-                        svg.Poly(ToPixels(view, corners), 4, true, k_Solid);
-                        break;
                     case TerrainKind.Polygon:
-                        svg.Poly(ToPixels(view, shape.Points), shape.Points.Length, true, k_Solid);
+                        Vector2[] solid = ViewClip.Polygon(view, shape.Kind == TerrainKind.Box ? BoxCorners(shape) : shape.Points);
+                        if (solid.Length == 0) break;
+                        svg.Poly(solid, solid.Length, true, k_Solid);
+                        drawn.Solids.Add(solid);
                         break;
                     default:
-                        if (!shape.TwoSided) Hatch(svg, view, shape.Points);
-                        svg.Poly(ToPixels(view, shape.Points), shape.Points.Length, false, k_Edge);
+                        foreach (Vector2[] piece in ViewClip.Polyline(view, shape.Points, false))
+                        {
+                            if (!shape.TwoSided) Hatch(svg, piece);
+                            svg.Poly(piece, piece.Length, false, k_Edge);
+                            drawn.Edges.Add(piece);
+                        }
                         break;
                 }
             }
+            return drawn;
         }
 
         /// <summary>World corners of an oriented box: centre + R(angle)·(±w/2, ±h/2), counter-clockwise.</summary>
@@ -45,16 +58,20 @@ namespace Touchdown.Cli
             return new[] { box.Center - u - v, box.Center + u - v, box.Center + u + v, box.Center - u + v };
         }
 
-        static void Hatch(Svg svg, Viewport view, Vector2[] points)
+        // A circle (pixels) whose box meets the view's box grown by its radius.
+        static bool IsNear(Viewport view, Vector2 c, double r) =>
+            c.X + r >= view.Left && c.X - r <= view.Left + view.Width && c.Y + r >= view.Top && c.Y - r <= view.Top + view.Height;
+
+        // Ticks on the solid side: world right-of-travel (dy, −dx) is, in y-down pixels, (−ay, ax) for a pixel direction (ax, ay).
+        static void Hatch(Svg svg, Vector2[] pixels)
         {
-            for (int i = 1; i < points.Length; i++)
+            for (int i = 1; i < pixels.Length; i++)
             {
-                Vector2 a = view.ToPixel(points[i - 1]), b = view.ToPixel(points[i]);
+                Vector2 a = pixels[i - 1], b = pixels[i];
                 float length = Vector2.Distance(a, b);
                 if (length < 1f) continue;
                 Vector2 along = (b - a) / length;
-                Vector2 world = points[i] - points[i - 1];
-                Vector2 back = Viewport.Direction(new Vector2(world.Y, -world.X)); // right of travel: the solid side
+                var back = new Vector2(-along.Y, along.X);
                 Vector2 tick = (back * 0.8f - along * 0.6f) * 9f;
                 for (float s = 5f; s < length; s += 9f)
                 {
@@ -62,13 +79,6 @@ namespace Touchdown.Cli
                     svg.Line(p, p + tick, "stroke=\"#8a7456\" stroke-width=\"1\"");
                 }
             }
-        }
-
-        static Vector2[] ToPixels(Viewport view, Vector2[] points)
-        {
-            var pixels = new Vector2[points.Length];
-            for (int i = 0; i < points.Length; i++) pixels[i] = view.ToPixel(points[i]);
-            return pixels;
         }
 
         /// <summary>The world box of every terrain shape.</summary>
@@ -79,6 +89,23 @@ namespace Touchdown.Cli
             {
                 if (shape.Kind == TerrainKind.Circle) box.Include(shape.Center, shape.Radius, shape.Radius);
                 else foreach (Vector2 p in shape.Kind == TerrainKind.Box ? BoxCorners(shape) : shape.Points) box.Include(p);
+            }
+            return box;
+        }
+
+        /// <summary>
+        /// The world box of the terrain inside <paramref name="near"/>: each shape's points in it, and where its edges cross it,
+        /// so a long floor under the action counts only for the stretch near it.
+        /// </summary>
+        public static WorldBox BoundsWithin(Scenario scenario, WorldBox near)
+        {
+            WorldBox box = WorldBox.Empty;
+            foreach (TerrainSpec shape in scenario.Terrain)
+            {
+                WorldBox own = WorldBox.Empty;
+                if (shape.Kind == TerrainKind.Circle) own.Include(shape.Center, shape.Radius, shape.Radius);
+                else foreach (Vector2 p in shape.Kind == TerrainKind.Box ? BoxCorners(shape) : shape.Points) own.Include(p);
+                box.Include(own.Intersect(near));
             }
             return box;
         }

@@ -51,6 +51,10 @@ namespace Touchdown.Cli
             return length > 0 ? d / length : Vector2.Zero;
         }
 
+        /// <summary>True when a pixel point lies in the rectangle (or within 20 px of it).</summary>
+        public bool Contains(Vector2 pixel) =>
+            pixel.X >= Left - 20 && pixel.X <= Left + Width + 20 && pixel.Y >= Top - 20 && pixel.Y <= Top + Height + 20;
+
         /// <summary>Keeps a pixel point at least <paramref name="margin"/> inside the rectangle.</summary>
         public Vector2 Clamp(Vector2 pixel, float margin) => new Vector2(
             (float)Math.Min(Math.Max(pixel.X, Left + margin), Left + Width - margin),

@@ -15,6 +15,9 @@ namespace Touchdown.Cli
         /// <summary>The body's lowest point (world units): the centre less half its height along up.</summary>
         public Vector2 Sole;
 
+        /// <summary>The scenario body's centre at this moment (world units); the figure is drawn beside it, touching where it touches.</summary>
+        public Vector2 BodyCentre;
+
         /// <summary>Unit up (−gravity).</summary>
         public Vector2 Up;
 

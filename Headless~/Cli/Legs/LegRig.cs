@@ -15,6 +15,9 @@ namespace Touchdown.Cli
         /// <summary>Hip joints above the sole (world units): the sample's hips sit 0.12 above the centre of a 1.6 m capsule.</summary>
         public const float HipAboveSole = 0.92f;
 
+        /// <summary>Half the sample character's collider (a 0.5 × 1.6 m capsule), across and along up (world units).</summary>
+        public const float FigureHalfWidth = 0.25f, FigureHalfHeight = 0.8f;
+
         /// <summary>Each hip sits this far in front of (front leg) or behind (back leg) the body's axis (world units).</summary>
         public const float HipSpacing = 0.04f;
 

@@ -50,23 +50,42 @@ namespace Touchdown.Cli
                     + "\u00b0: the legs keep the air pose";
             scene.Facing = result.ImpactVelocity.X >= 0f ? 1f : -1f;
             Vector2 gravity = s.Gravity * s.Body.GravityScale;
-            float halfHeight = ArcPainter.HalfExtents(s.Body.Shape).Y;
+            Vector2 offset = FigureOffset(s.Body.Shape, result.Normal, gravity);
             float lead = LegRig.Settings.LeadTime;
             for (int k = framesBefore; k >= 0; k--)
             {
                 float before = framesBefore == 0 ? 0f : lead * k / framesBefore;
                 float t = Math.Max(0f, result.Time - before);
-                scene.Frames.Add(Pose(entry, result, gravity, scene.BodyAt(t), halfHeight, result.Time - t, scene.Facing, 0f, reach));
+                scene.Frames.Add(Pose(entry, result, gravity, scene.BodyAt(t), offset, result.Time - t, scene.Facing, 0f, reach));
             }
             float depth = reach ? LegRig.Settings.CrouchPeakDepth(scene.Touchdown.Feet.NormalImpactSpeed) : 0f;
-            scene.Crouch = Pose(entry, result, gravity, result.BodyPosition, halfHeight, 0f, scene.Facing, depth, reach);
+            scene.Crouch = Pose(entry, result, gravity, result.BodyPosition, offset, 0f, scene.Facing, depth, reach);
             return scene;
         }
 
-        static LegFrame Pose(ScenarioEntry entry, in LandingResult result, Vector2 gravity, Vector2 centre, float halfHeight,
+        static LegFrame Pose(ScenarioEntry entry, in LandingResult result, Vector2 gravity, Vector2 centre, Vector2 offset,
             float timeToLand, float facing, float crouch, bool reach)
         {
-            return LegRig.Pose(entry.World, result, gravity, centre, halfHeight, timeToLand, facing, crouch, reach);
+            LegFrame frame = LegRig.Pose(entry.World, result, gravity, centre + offset, LegRig.FigureHalfHeight, timeToLand, facing, crouch, reach);
+            frame.BodyCentre = centre;
+            return frame;
+        }
+
+        /// <summary>
+        /// Where the rig's figure (the sample's 0.5 × 1.6 m character) sits relative to the scenario's body centre so that it
+        /// touches the contact from the same side as the body does: the two shapes' support distances along the contact normal n
+        /// (half extent projected on n) differ by s_figure(n) − s_body(n), and the figure's centre moves that far along n. On
+        /// ground (n = up) this puts the figure's soles on the body's lowest point; at a ceiling its head meets the ceiling, at a
+        /// wall its side meets the wall. The body's half extents are taken along the world axes (its shapes are axis-aligned).
+        /// </summary>
+        static Vector2 FigureOffset(ProbeShape shape, Vector2 normal, Vector2 gravity)
+        {
+            Vector2 up = gravity.LengthSquared() > 0f ? -Vector2.Normalize(gravity) : Vector2.UnitY;
+            var side = new Vector2(up.Y, -up.X);
+            float figure = LegRig.FigureHalfWidth * Math.Abs(Vector2.Dot(normal, side)) + LegRig.FigureHalfHeight * Math.Abs(Vector2.Dot(normal, up));
+            Vector2 half = ArcPainter.HalfExtents(shape);
+            float body = shape.Kind == ProbeKind.Circle ? shape.Radius : half.X * Math.Abs(normal.X) + half.Y * Math.Abs(normal.Y);
+            return normal * (figure - body);
         }
 
         /// <summary>

@@ -32,7 +32,10 @@ namespace Touchdown.Cli
             int legendLines = 0;
             foreach (string paragraph in s_Legend)
                 legendLines += Wrap(paragraph, (int)((width - 2 * k_Gap) / 6.6)).Count;
-            double height = k_Gap + rows * (LegsPainter.Height + k_Gap) + k_Footer + 17 * (legendLines - s_Legend.Length);
+            string footer = "Touchdown CLI legs \u00b7 " + source + " \u00b7 fixed-step prediction, LandingFootPlacement, TwoBoneIk \u00b7 y up, world units (m)";
+            List<string> footerLines = Wrap(footer, (int)((width - 2 * k_Gap - 8) / 6.4)); // 11 px DejaVu Sans
+            double height = k_Gap + rows * (LegsPainter.Height + k_Gap) + k_Footer + 17 * (legendLines - s_Legend.Length)
+                + 14 * (footerLines.Count - 1);
             var svg = new Svg();
             svg.Raw("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Svg.N(width) + "\" height=\"" + Svg.N(height)
                 + "\" viewBox=\"0 0 " + Svg.N(width) + " " + Svg.N(height) + "\">");
@@ -55,8 +58,8 @@ namespace Touchdown.Cli
                     legend += 17;
                 }
             }
-            svg.Text(k_Gap + 8, height - 12, "Touchdown CLI legs \u00b7 " + source
-                + " \u00b7 fixed-step prediction, LandingFootPlacement, TwoBoneIk \u00b7 y up, world units (m)", "class=\"tick\"");
+            for (int i = 0; i < footerLines.Count; i++)
+                svg.Text(k_Gap + 8, height - 12 - 14 * (footerLines.Count - 1 - i), footerLines[i], "class=\"tick\"");
             svg.Raw("</svg>");
             return svg.ToString();
         }

@@ -66,6 +66,7 @@ namespace Touchdown.Cli
             foreach (LegFrame f in scene.Frames)
             {
                 focus.Include(f.Sole);
+                focus.Include(f.BodyCentre);
                 focus.Include(f.Sole + f.Up * (LegRig.HeadAboveSole + LegRig.HeadRadius));
                 focus.Include(f.Front.Foot.Position);
                 focus.Include(f.Back.Foot.Position);
@@ -103,7 +104,7 @@ namespace Touchdown.Cli
             if (touchdown)
             {
                 svg.Raw("<g class=\"frame touchdown\">");
-                Capsule(svg, view, f.Sole + f.Up * (scene.Entry.Scenario.Body.Shape.Size.Y / 2), scene.Entry.Scenario.Body.Shape.Size,
+                ArcPainter.Body(svg, view, scene.Entry.Scenario.Body.Shape, f.BodyCentre,
                     "fill=\"none\" stroke=\"#888\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
                 Leg(svg, view, f.Back, k_Back, 0.09 * view.Scale, scene.Facing, "back");
                 Capsule(svg, view, torso, new Vector2(LegRig.TorsoWidth, LegRig.TorsoHeight), "fill=\"" + k_Body + "\"");
@@ -173,6 +174,19 @@ namespace Touchdown.Cli
                 return;
             Foot(svg, view, scene.Touchdown.Front, "front");
             Foot(svg, view, scene.Touchdown.Back, "back");
+            foreach (LegPose leg in new[] { scene.Touchdown.Front, scene.Touchdown.Back })
+                if (leg.Ik.Status == Touchdown.Animation.TwoBoneIkStatus.TooFar) OutOfReach(svg, view, leg);
+        }
+
+        /// <summary>A leg that cannot reach its target: a dotted line from the ankle to where it was sent, with the gap in metres.</summary>
+        static void OutOfReach(Svg svg, Viewport view, LegPose leg)
+        {
+            Vector2 ankle = view.ToPixel(leg.Ik.End), target = view.ToPixel(leg.Target);
+            if (Vector2.Distance(ankle, target) < 3f) return;
+            svg.Line(ankle, target, "stroke=\"" + k_Accent + "\" stroke-width=\"1.3\" stroke-dasharray=\"2 2\"");
+            Vector2 at = (ankle + target) / 2 + new Vector2(8, 4);
+            svg.Text(at.X, at.Y, "out of reach by " + Svg.Label(Vector2.Distance(leg.Ik.End, leg.Target), 2) + " m",
+                "class=\"halo small\" fill=\"" + k_Accent + "\"");
         }
 
         static void Foot(Svg svg, Viewport view, LegPose leg, string which)
