@@ -28,8 +28,10 @@ namespace Touchdown.Cli
             }
         }
 
-        public static void PaintLaunch(Svg svg, Viewport view, Scenario scenario)
+        /// <summary>The body at launch, its velocity arrow and speed label; returns the label's pixel rectangle (x, y, width, height), empty without one.</summary>
+        public static Vector4 PaintLaunch(Svg svg, Viewport view, Scenario scenario)
         {
+            Vector4 label = Vector4.Zero;
             Vector2 start = view.ToPixel(scenario.Body.Position);
             Body(svg, view, scenario.Body.Shape, scenario.Body.Position, "fill=\"none\" stroke=\"#333\" stroke-width=\"1.2\" stroke-dasharray=\"4 3\"");
             Vector2 v = scenario.Body.Velocity;
@@ -41,17 +43,21 @@ namespace Touchdown.Cli
                 Vector2 at = start - d * 14f + new Vector2(0, 4);
                 string anchor = d.X > 0.3f ? "end" : d.X < -0.3f ? "start" : "middle";
                 if (Math.Abs(d.X) <= 0.3f) at.Y += d.Y < 0 ? 8f : -8f;
-                svg.Text(at.X, at.Y, "v\u2080 " + Svg.Label(v.Length(), 2) + " m/s", "class=\"halo small\" text-anchor=\"" + anchor + "\"");
+                string text = "v\u2080 " + Svg.Label(v.Length(), 2) + " m/s";
+                svg.Text(at.X, at.Y, text, "class=\"halo small\" text-anchor=\"" + anchor + "\"");
+                float width = text.Length * 6.4f; // 11.5 px DejaVu Sans
+                float left = anchor == "end" ? at.X - width : anchor == "start" ? at.X : at.X - width / 2;
+                label = new Vector4(left, at.Y - 11, width, 14);
             }
             svg.Circle(start, 3.5, "fill=\"#333\"");
+            return label;
         }
 
         /// <summary>
-        /// Body outlines at contact, landing markers, normals and labels; labels avoid <paramref name="obstacles"/> (pixel rectangles
-        /// x, y, width, height) and the drawn <paramref name="terrain"/>. Contact rings nest (fixed-step smallest, drawn last) so
+        /// Body outlines at contact, landing markers and normals (the labels are <see cref="Labels"/>). Contact rings nest (fixed-step smallest, drawn last) so
         /// coinciding contacts all stay visible; coinciding normals are drawn once.
         /// </summary>
-        public static void PaintContacts(Svg svg, Viewport view, Scenario scenario, List<ModelRun> runs, List<Vector4> obstacles, TerrainPixels terrain)
+        public static void PaintContacts(Svg svg, Viewport view, Scenario scenario, List<ModelRun> runs)
         {
             var normals = new List<(Vector2 Point, Vector2 Normal)>();
             foreach (ModelRun run in InDrawingOrder(runs))
@@ -73,7 +79,6 @@ namespace Touchdown.Cli
                 svg.Circle(view.ToPixel(run.Result.Point), ModelStyle.RingRadius(run.Model),
                     "fill=\"none\" stroke=\"" + ModelStyle.Color(run.Model) + "\" stroke-width=\"2\"");
             }
-            Labels(svg, view, runs, obstacles, terrain);
         }
 
         /// <summary>
@@ -107,11 +112,14 @@ namespace Touchdown.Cli
 
         /// <summary>
         /// Time-to-land labels: runs landing within 60 px of each other share one block of lines, placed beyond the tip of
-        /// the normal arrow and to the side away from the incoming arc, kept inside the plot and off earlier blocks, with a leader line.
+        /// the normal arrow and to the side away from the incoming arc, kept inside <paramref name="area"/> (pixel x, y, width,
+        /// height) and off earlier blocks, <paramref name="obstacles"/> (pixel rectangles), the drawn <paramref name="terrain"/>, the
+        /// paths and the <paramref name="avoid"/> points, with a leader line.
         /// </summary>
-        static void Labels(Svg svg, Viewport view, List<ModelRun> runs, List<Vector4> obstacles, TerrainPixels terrain)
+        public static void Labels(Svg svg, Viewport view, List<ModelRun> runs, List<Vector4> obstacles, TerrainPixels terrain,
+            Vector4 area, List<Vector2> avoid)
         {
-            var pathPixels = new List<Vector2>();
+            var pathPixels = new List<Vector2>(avoid);
             foreach (ModelRun run in runs)
             {
                 for (int i = 0; i < run.PathCount; i++) pathPixels.Add(view.ToPixel(run.Path[i]));
@@ -140,7 +148,7 @@ namespace Touchdown.Cli
             var placed = new List<LabelBlock>();
             foreach (LabelBlock block in blocks)
             {
-                block.Place(view, placed, pathPixels, obstacles, terrain);
+                block.Place(area, placed, pathPixels, obstacles, terrain);
                 placed.Add(block);
                 svg.Line(block.Contact, block.NearestEdgePoint(block.Contact), "stroke=\"#999\" stroke-width=\"0.8\"");
                 svg.Rect(block.Left - 3, block.Top - 2, block.Width + 6, block.Height + 4, "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#ccc\" rx=\"3\"");

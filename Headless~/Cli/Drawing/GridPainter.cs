@@ -18,9 +18,15 @@ namespace Touchdown.Cli
         /// <summary>Most grid lines drawn per axis; a view far from the origin still gets about 10 (see <see cref="Ticks"/>).</summary>
         public const int MaxTicks = 40;
 
+        /// <summary>Pixels between grid lines, about: room for a tick label such as "−12.5".</summary>
+        const double k_TickPixels = 70;
+
+        /// <summary>The grid spacing of <paramref name="view"/> (world units): a 1-2-5 step about <see cref="k_TickPixels"/> apart.</summary>
+        public static double StepOf(Viewport view) => NiceStep(k_TickPixels / view.Scale, 1);
+
         public static void Paint(Svg svg, Viewport view)
         {
-            double step = NiceStep(Math.Max(view.MaxX - view.MinX, view.MaxY - view.MinY), 10);
+            double step = StepOf(view);
             int decimals = Math.Max(0, (int)-Math.Floor(Math.Log10(step) + 1e-9));
             double bottom = view.Top + view.Height, right = view.Left + view.Width;
             foreach (double x in Ticks(view.MinX, view.MaxX, step))

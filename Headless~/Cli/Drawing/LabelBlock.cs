@@ -20,25 +20,29 @@ namespace Touchdown.Cli
             Names.Of(run.Model) + "  t = " + Svg.Label(run.Result.Time, 4) + " s, step " + run.Result.Step;
 
         /// <summary>
-        /// Tries spots beyond the normal arrow's tip on either side, and beside the contact, and keeps the one that hides
+        /// Tries spots (kept inside <paramref name="area"/>: pixel x, y, width, height) beyond the normal arrow's tip on either side, and beside the contact, and keeps the one that hides
         /// the fewest path points without covering an earlier block, <paramref name="obstacles"/> or terrain, preferring near spots.
         /// </summary>
-        public void Place(Viewport view, List<LabelBlock> earlier, List<Vector2> pathPixels, List<Vector4> obstacles, TerrainPixels terrain)
+        public void Place(Vector4 area, List<LabelBlock> earlier, List<Vector2> pathPixels, List<Vector4> obstacles, TerrainPixels terrain)
         {
             int chars = 0;
             foreach (ModelRun run in Runs) chars = Math.Max(chars, Text(run).Length);
             Width = chars * k_CharWidth;
             Height = Runs.Count * LineHeight;
+            // Half the block's extent along the normal and along the side: a rectangle's support in a direction d is
+            // |d.x|·W/2 + |d.y|·H/2, so a block beside a wall's horizontal normal is offset by half its width, not its height.
+            float alongNormal = Math.Abs(Normal.X) * Width / 2 + Math.Abs(Normal.Y) * Height / 2;
+            float alongSide = Math.Abs(Side.X) * Width / 2 + Math.Abs(Side.Y) * Height / 2;
             float bestScore = float.PositiveInfinity, bestLeft = 0, bestTop = 0;
             foreach (float distance in new[] { 50f, 85f, 125f, 170f, -1f })
             {
                 foreach (float sign in new[] { 1f, -1f })
                 {
                     Vector2 centre = distance > 0
-                        ? Contact + Normal * (distance + Height / 2) + Side * sign * (Width / 2 + 10f)
-                        : Contact + Side * sign * (Width / 2 + 30f) + Normal * (Height / 2 + 8f);
-                    Left = (float)Math.Min(Math.Max(centre.X - Width / 2, view.Left + 6), view.Left + view.Width - Width - 6);
-                    Top = (float)Math.Min(Math.Max(centre.Y - Height / 2, view.Top + 6), view.Top + view.Height - Height - 6);
+                        ? Contact + Normal * (distance + alongNormal) + Side * sign * (alongSide + 10f)
+                        : Contact + Side * sign * (alongSide + 30f) + Normal * (alongNormal + 8f);
+                    Left = Math.Min(Math.Max(centre.X - Width / 2, area.X + 6), area.X + area.Z - Width - 6);
+                    Top = Math.Min(Math.Max(centre.Y - Height / 2, area.Y + 6), area.Y + area.W - Height - 6);
                     float score = Score(earlier, pathPixels, obstacles, terrain) + Math.Abs(distance) * 0.05f + (sign < 0 ? 2f : 0f);
                     if (score < bestScore)
                     {

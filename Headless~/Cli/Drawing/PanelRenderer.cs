@@ -11,6 +11,9 @@ namespace Touchdown.Cli
         public const double Height = 556;
         const double k_PlotLeft = 58, k_PlotTop = 62, k_PlotWidth = 740, k_PlotHeight = 370;
 
+        /// <summary>Pixels: the scene's width when a drop shares the plot with its <see cref="TimeChart"/>, and the gap between them.</summary>
+        const double k_DropSceneWidth = 330, k_ChartGap = 14;
+
         public static void Paint(Svg svg, ScenePanel panel, double x, double y, int id)
         {
             svg.Raw("<g transform=\"translate(" + Svg.N(x) + "," + Svg.N(y) + ")\" class=\"panel\">");
@@ -29,21 +32,35 @@ namespace Touchdown.Cli
             }
             Scenario s = entry.Scenario;
             svg.Text(16, 46, Subtitle(s), "class=\"small\" fill=\"#555\"");
-            var view = new Viewport(Frame(panel), k_PlotLeft, k_PlotTop, k_PlotWidth, k_PlotHeight);
+            // A drop (nearly a vertical line) gets a narrow scene and, beside it, each model's height against time.
+            WorldBox focus = Focus(panel), frame = Frame(panel.Entry.Scenario, focus);
+            bool chart = TimeChart.Wanted(focus, k_PlotWidth, k_PlotHeight);
+            double sceneWidth = chart ? k_DropSceneWidth : k_PlotWidth;
+            var view = new Viewport(frame, k_PlotLeft, k_PlotTop, sceneWidth, k_PlotHeight);
             string clip = "plot" + id;
             svg.Raw("<clipPath id=\"" + clip + "\"><rect x=\"" + Svg.N(k_PlotLeft) + "\" y=\"" + Svg.N(k_PlotTop) + "\" width=\""
-                + Svg.N(k_PlotWidth) + "\" height=\"" + Svg.N(k_PlotHeight) + "\"/></clipPath>");
-            svg.Rect(k_PlotLeft, k_PlotTop, k_PlotWidth, k_PlotHeight, "fill=\"#fbfbfd\"");
+                + Svg.N(sceneWidth) + "\" height=\"" + Svg.N(k_PlotHeight) + "\"/></clipPath>");
+            svg.Rect(k_PlotLeft, k_PlotTop, sceneWidth, k_PlotHeight, "fill=\"#fbfbfd\"");
+            if (chart)
+                TimeChart.Paint(svg, view, panel.Runs, k_PlotLeft + sceneWidth + k_ChartGap, k_PlotTop,
+                    k_PlotWidth - sceneWidth - k_ChartGap, k_PlotHeight, "time" + id);
             GridPainter.Paint(svg, view);
             svg.Raw("<g clip-path=\"url(#" + clip + ")\">");
             TerrainPixels terrain = TerrainPainter.Paint(svg, view, s);
             ArcPainter.PaintPaths(svg, view, panel.Runs);
-            ArcPainter.PaintLaunch(svg, view, s);
+            Vector4 speedLabel = ArcPainter.PaintLaunch(svg, view, s);
             Vector2 badge = GravityCorner(view, panel, terrain);
-            var obstacles = new List<Vector4> { new Vector4(badge.X - 30, badge.Y - 30, 60f, 84f) };
-            ArcPainter.PaintContacts(svg, view, s, panel.Runs, obstacles, terrain);
+            ArcPainter.PaintContacts(svg, view, s, panel.Runs);
             svg.Raw("</g>");
-            svg.Rect(k_PlotLeft, k_PlotTop, k_PlotWidth, k_PlotHeight, "fill=\"none\" stroke=\"#888\"");
+            svg.Rect(k_PlotLeft, k_PlotTop, sceneWidth, k_PlotHeight, "fill=\"none\" stroke=\"#888\"");
+            // Labels may use the whole plot: beside a drop they can sit over the time chart's empty corner.
+            var obstacles = new List<Vector4> { new Vector4(badge.X - 30, badge.Y - 30, 60f, 84f), speedLabel };
+            var area = new Vector4((float)k_PlotLeft, (float)k_PlotTop, (float)(chart ? k_PlotWidth : sceneWidth), (float)k_PlotHeight);
+            List<Vector2> avoid = chart
+                ? TimeChart.Points(view, panel.Runs, k_PlotLeft + sceneWidth + k_ChartGap, k_PlotWidth - sceneWidth - k_ChartGap)
+                : new List<Vector2>();
+            if (chart) obstacles.Add(new Vector4((float)(k_PlotLeft + sceneWidth + k_ChartGap), (float)k_PlotTop, 140f, 24f)); // its title
+            ArcPainter.Labels(svg, view, panel.Runs, obstacles, terrain, area, avoid);
             Gravity(svg, s, badge);
             LegendPainter.Paint(svg, 20, k_PlotTop + k_PlotHeight + 44, panel.Runs);
             string outline = s.Body.Shape.Kind == ProbeKind.Point ? "" : " Dashed outline: body at launch; solid: at contact.";
@@ -63,8 +80,8 @@ namespace Touchdown.Cli
             return text + " \u00b7 contact offset " + Svg.Label(s.ContactOffset, 3);
         }
 
-        /// <summary>The world window: everything the body did, plus nearby terrain (not terrain far beyond the action).</summary>
-        static WorldBox Frame(ScenePanel panel)
+        /// <summary>Everything the body did: launch, every path point, contacts and the body outline at each.</summary>
+        static WorldBox Focus(ScenePanel panel)
         {
             Scenario s = panel.Entry.Scenario;
             Vector2 half = ArcPainter.HalfExtents(s.Body.Shape);
@@ -77,6 +94,12 @@ namespace Touchdown.Cli
                 focus.Include(run.Result.Point);
                 focus.Include(run.Result.BodyPosition, half.X, half.Y);
             }
+            return focus;
+        }
+
+        /// <summary>The world window: the <paramref name="focus"/> with a margin, plus nearby terrain (not terrain far beyond the action).</summary>
+        static WorldBox Frame(Scenario s, WorldBox focus)
+        {
             double size = Math.Max(Math.Max(focus.Width, focus.Height), 2.0);
             WorldBox view = focus.Grown(0.08 * size + 0.3);
             view.Include(TerrainPainter.BoundsWithin(s, focus.Grown(0.75 * size)));
@@ -90,8 +113,8 @@ namespace Touchdown.Cli
         /// </summary>
         static Vector2 GravityCorner(Viewport view, ScenePanel panel, TerrainPixels terrain)
         {
-            float left = (float)(k_PlotLeft + 34), right = (float)(k_PlotLeft + k_PlotWidth - 34);
-            float top = (float)(k_PlotTop + 34), bottom = (float)(k_PlotTop + k_PlotHeight - 56);
+            float left = (float)(view.Left + 34), right = (float)(view.Left + view.Width - 34);
+            float top = (float)(view.Top + 34), bottom = (float)(view.Top + view.Height - 56);
             Vector2 best = new Vector2(right, top);
             float bestScore = float.PositiveInfinity;
             foreach (Vector2 c in new[] { new Vector2(right, top), new Vector2(left, top), new Vector2(right, bottom), new Vector2(left, bottom) })
