@@ -71,6 +71,30 @@ namespace Touchdown.Cli.Tests
         }
 
         [Test]
+        public void Draw_ManyScenarios_DrawsAtMostMaxPanelsAndSaysSo()
+        {
+            int count = FigureWriter.MaxPanels + 12;
+            var root = System.Text.Json.Nodes.JsonNode.Parse(ScenarioJson.Valid);
+            var scenarios = root["scenarios"].AsArray();
+            string one = scenarios[0].ToJsonString();
+            scenarios.Clear();
+            for (int i = 0; i < count; i++)
+            {
+                var copy = System.Text.Json.Nodes.JsonNode.Parse(one);
+                copy["name"] = "s" + i;
+                scenarios.Add(copy);
+            }
+            string path = TempFiles.Write(root.ToJsonString());
+
+            CliRun run = CliRun.Of("draw", path);
+
+            Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
+            XDocument svg = XDocument.Parse(run.Stdout);
+            Assert.That(svg.Descendants(s_Svg + "g").Count(g => (string)g.Attribute("class") == "panel"), Is.EqualTo(FigureWriter.MaxPanels));
+            Assert.That(svg.Descendants(s_Svg + "text").Any(t => t.Value.Contains("the first " + FigureWriter.MaxPanels + " of " + count + " scenarios drawn")), Is.True);
+        }
+
+        [Test]
         public void ViewClip_TwoAndAHalfMillionPointChain_KeepsOnlyTheVisibleStretch()
         {
             // A 10 m window on a 250 km zigzag of 2.5 million points, 0.1 m apart.

@@ -16,8 +16,12 @@ namespace Touchdown.Cli
             + ".tick{font-size:11px;fill:#666}.grid{stroke:#e6e6ea;stroke-width:1}.axis{stroke:#b8b8c4;stroke-width:1.2}"
             + ".halo{paint-order:stroke;stroke:#fff;stroke-width:3.5px;stroke-linejoin:round}";
 
-        public static string Render(List<ScenePanel> panels, string source)
+        /// <summary>Most panels one drawing holds (16 rows of 3); later scenarios are counted in the footer, not drawn.</summary>
+        public const int MaxPanels = 48;
+
+        public static string Render(List<ScenePanel> all, string source)
         {
+            List<ScenePanel> panels = all.Count > MaxPanels ? all.GetRange(0, MaxPanels) : all;
             int columns = panels.Count <= 3 ? Math.Max(1, panels.Count) : panels.Count == 4 ? 2 : 3;
             int rows = (panels.Count + columns - 1) / columns;
             double width = k_Gap + columns * (PanelRenderer.Width + k_Gap);
@@ -36,7 +40,9 @@ namespace Touchdown.Cli
                 double y = k_Gap + (i / columns) * (PanelRenderer.Height + k_Gap);
                 PanelRenderer.Paint(svg, panels[i], x, y, i);
             }
-            svg.Text(k_Gap + 4, height - 12, "Touchdown CLI \u00b7 " + source + " \u00b7 y up, world units (m)", "class=\"tick\"");
+            string more = all.Count > panels.Count
+                ? " \u00b7 the first " + panels.Count + " of " + all.Count + " scenarios drawn (predict lists them all)" : "";
+            svg.Text(k_Gap + 4, height - 12, "Touchdown CLI \u00b7 " + source + " \u00b7 y up, world units (m)" + more, "class=\"tick\"");
             svg.Raw("</svg>");
             return svg.ToString();
         }
