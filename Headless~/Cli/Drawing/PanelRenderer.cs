@@ -34,7 +34,7 @@ namespace Touchdown.Cli
             svg.Text(16, 46, Subtitle(s), "class=\"small\" fill=\"#555\"");
             // A drop (nearly a vertical line) gets a narrow scene and, beside it, each model's height against time.
             WorldBox focus = Focus(panel), frame = Frame(panel.Entry.Scenario, focus);
-            bool chart = TimeChart.Wanted(focus, k_PlotWidth, k_PlotHeight);
+            bool chart = TimeChart.Wanted(panel.Runs, focus, k_PlotWidth, k_PlotHeight);
             double sceneWidth = chart ? k_DropSceneWidth : k_PlotWidth;
             var view = new Viewport(frame, k_PlotLeft, k_PlotTop, sceneWidth, k_PlotHeight);
             string clip = "plot" + id;

@@ -12,9 +12,12 @@ namespace Touchdown.Cli
     /// </summary>
     internal static class TimeChart
     {
-        /// <summary>True when the scene's content would fill less than a third of a full-width plot: then the plot is split.</summary>
-        public static bool Wanted(WorldBox frame, double plotWidth, double plotHeight)
+        /// <summary>True when some model moved and the scene's content would fill less than a third of a full-width plot: then the plot is split.</summary>
+        public static bool Wanted(List<ModelRun> runs, WorldBox frame, double plotWidth, double plotHeight)
         {
+            bool moved = false;
+            foreach (ModelRun run in runs) moved |= run.PathCount >= 2;
+            if (!moved) return false;
             double scale = Math.Min(plotWidth / Math.Max(frame.Width, 1e-6), plotHeight / Math.Max(frame.Height, 1e-6));
             return frame.Width * scale < plotWidth / 3;
         }
