@@ -46,6 +46,8 @@ namespace Touchdown.Box2D
         [DllImport(k_Library)] public static extern int td_fixture_proxy(IntPtr fixture, int child, out Proxy proxy);
         [DllImport(k_Library)] public static extern int td_fixture_touching(IntPtr fixtureA, IntPtr fixtureB);
         [DllImport(k_Library)] public static extern int td_body_touching(IntPtr bodyA, IntPtr bodyB);
+        /// <summary>The fixture's touching contacts now (Begin = 1 when enabled); returns how many there are (may exceed capacity).</summary>
+        [DllImport(k_Library)] public static extern unsafe int td_fixture_contacts(IntPtr fixture, ContactEvent* output, int capacity);
 
         [DllImport(k_Library)] public static extern int td_shape_cast(in Proxy a, in Transform xfA, in Proxy b, in Transform xfB, float translationX, float translationY, out CastOutput output);
         [DllImport(k_Library)] public static extern void td_distance(in Proxy a, in Transform xfA, in Proxy b, in Transform xfB, out DistanceOutput output);

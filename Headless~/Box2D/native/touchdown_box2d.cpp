@@ -18,7 +18,9 @@ struct Listener final : b2ContactListener {
     std::vector<td_contact_event> events;
     td_presolve_fn presolve = nullptr;
 
-    void Record(b2Contact* contact, int32_t begin) {
+    void Record(b2Contact* contact, int32_t begin) { events.push_back(Describe(contact, begin)); }
+
+    static td_contact_event Describe(b2Contact* contact, int32_t begin) {
         td_contact_event e{};
         e.begin = begin;
         b2Fixture* a = contact->GetFixtureA();
@@ -37,7 +39,7 @@ struct Listener final : b2ContactListener {
         }
         b2Vec2 pa = a->GetBody()->GetPosition(), pb = b->GetBody()->GetPosition();
         e.ax = pa.x; e.ay = pa.y; e.bx = pb.x; e.by = pb.y;
-        events.push_back(e);
+        return e;
     }
 
     void BeginContact(b2Contact* contact) override { Record(contact, 1); }
@@ -372,4 +374,18 @@ TD_API int32_t td_time_of_impact(const td_proxy* a, const td_sweep* sweepA, cons
     b2TimeOfImpact(&o, &in);
     *t = o.t;
     return static_cast<int32_t>(o.state);
+}
+
+// The touching contacts of one fixture now, described like contact events (begin = 1 if enabled, 0 if a PreSolve disabled it
+// this step). Added for the Unity twin's Collider2D.GetContacts.
+TD_API int32_t td_fixture_contacts(void* fixture, td_contact_event* out, int32_t capacity) {
+    b2Fixture* f = AsFixture(fixture);
+    int32_t n = 0;
+    for (b2ContactEdge* e = f->GetBody()->GetContactList(); e != nullptr; e = e->next) {
+        b2Contact* c = e->contact;
+        if (!c->IsTouching() || (c->GetFixtureA() != f && c->GetFixtureB() != f)) continue;
+        if (n < capacity) out[n] = Listener::Describe(c, c->IsEnabled() ? 1 : 0);
+        ++n;
+    }
+    return n;
 }

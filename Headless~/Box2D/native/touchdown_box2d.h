@@ -107,6 +107,7 @@ TD_API int32_t td_fixture_child_count(void* fixture);
 TD_API int32_t td_fixture_proxy(void* fixture, int32_t child, td_proxy* out);
 TD_API int32_t td_fixture_touching(void* fixtureA, void* fixtureB);
 TD_API int32_t td_body_touching(void* bodyA, void* bodyB);
+TD_API int32_t td_fixture_contacts(void* fixture, td_contact_event* out, int32_t capacity);
 
 TD_API int32_t td_shape_cast(const td_proxy* a, const td_transform* xfA, const td_proxy* b, const td_transform* xfB,
                              float translationX, float translationY, td_cast_output* out);

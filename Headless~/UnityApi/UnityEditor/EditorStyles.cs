@@ -5,7 +5,7 @@ namespace UnityEditor
     // Scripting Reference: EditorStyles (valid inside OnGUI only).
     public sealed partial class EditorStyles
     {
-        public static GUIStyle label => throw null;
-        public static GUIStyle boldLabel => throw null;
+        public static GUIStyle label { get; } = new GUIStyle();
+        public static GUIStyle boldLabel { get; } = new GUIStyle();
     }
 }

@@ -1,8 +1,8 @@
 namespace UnityEngine
 {
-    // Scripting Reference: Application.
+    // Scripting Reference: Application. Twin: play mode unless a test switches it off (UnityTwin.EditorCalls.IsPlaying).
     public partial class Application
     {
-        public static bool isPlaying => throw null;
+        public static bool isPlaying => UnityTwin.EditorCalls.IsPlaying;
     }
 }

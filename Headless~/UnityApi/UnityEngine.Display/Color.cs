@@ -7,11 +7,11 @@ namespace UnityEngine
         public float g;
         public float b;
         public float a;
-        public Color(float r, float g, float b, float a) => throw null;
-        public Color(float r, float g, float b) => throw null;
-        public static Color white => throw null;
-        public override bool Equals(object other) => throw null;
-        public override int GetHashCode() => throw null;
-        public override string ToString() => throw null;
+        public Color(float r, float g, float b, float a) { this.r = r; this.g = g; this.b = b; this.a = a; }
+        public Color(float r, float g, float b) { this.r = r; this.g = g; this.b = b; a = 1f; }
+        public static Color white => new Color(1f, 1f, 1f, 1f);
+        public override bool Equals(object other) => other is Color c && r.Equals(c.r) && g.Equals(c.g) && b.Equals(c.b) && a.Equals(c.a);
+        public override int GetHashCode() => r.GetHashCode() ^ (g.GetHashCode() << 2) ^ (b.GetHashCode() >> 2) ^ (a.GetHashCode() >> 1);
+        public override string ToString() => string.Format(System.Globalization.CultureInfo.InvariantCulture, "RGBA({0:F3}, {1:F3}, {2:F3}, {3:F3})", r, g, b, a);
     }
 }

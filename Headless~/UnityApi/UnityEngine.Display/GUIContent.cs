@@ -3,11 +3,11 @@ namespace UnityEngine
     // Scripting Reference: GUIContent.
     public partial class GUIContent
     {
-        public GUIContent() => throw null;
-        public GUIContent(string text) => throw null;
-        public GUIContent(string text, string tooltip) => throw null;
-        public static GUIContent none => throw null;
-        public string text { get => throw null; set => throw null; }
-        public string tooltip { get => throw null; set => throw null; }
+        public GUIContent() { }
+        public GUIContent(string text) { this.text = text; }
+        public GUIContent(string text, string tooltip) { this.text = text; this.tooltip = tooltip; }
+        public static GUIContent none => new GUIContent("");
+        public string text { get; set; } = "";
+        public string tooltip { get; set; } = "";
     }
 }

@@ -3,8 +3,14 @@ namespace UnityEngine
     // Scripting Reference: GUIStyle.
     public sealed partial class GUIStyle
     {
-        public GUIStyle() => throw null;
-        public GUIStyle(GUIStyle other) => throw null;
-        public GUIStyleState normal { get => throw null; set => throw null; }
+        GUIStyleState m_Normal = new GUIStyleState();
+
+        public GUIStyle() { }
+        public GUIStyle(GUIStyle other)
+        {
+            if (other != null)
+                m_Normal.textColor = other.normal.textColor;
+        }
+        public GUIStyleState normal { get => m_Normal; set => m_Normal = value ?? new GUIStyleState(); }
     }
 }

@@ -3,6 +3,6 @@ namespace UnityEngine
     // Scripting Reference: GUIStyleState.
     public partial class GUIStyleState
     {
-        public Color textColor { get => throw null; set => throw null; }
+        public Color textColor { get; set; } = new Color(0f, 0f, 0f, 1f);
     }
 }

@@ -1,8 +1,10 @@
 namespace UnityEngine
 {
-    // Scripting Reference: LayerMask.LayerToName (the rest is in UnityEngine/LayerMask.cs).
+    // Scripting Reference: LayerMask.LayerToName (the rest is in UnityEngine/LayerMask.cs). Twin: Unity's built-in layer names.
     public partial struct LayerMask
     {
-        public static string LayerToName(int layer) => throw null;
+        static readonly string[] s_BuiltIn = { "Default", "TransparentFX", "Ignore Raycast", "", "Water", "UI" };
+
+        public static string LayerToName(int layer) => layer >= 0 && layer < s_BuiltIn.Length ? s_BuiltIn[layer] : "";
     }
 }

@@ -2,12 +2,13 @@ using System;
 
 namespace UnityEngine
 {
-    // Scripting Reference: RequireComponent.
+    // Scripting Reference: RequireComponent. Twin: AddComponent adds the required types first.
     [AttributeUsage(AttributeTargets.Class, AllowMultiple = true, Inherited = true)]
     public sealed partial class RequireComponent : Attribute
     {
-        public RequireComponent(Type requiredComponent) => throw null;
-        public RequireComponent(Type requiredComponent, Type requiredComponent2) => throw null;
-        public RequireComponent(Type requiredComponent, Type requiredComponent2, Type requiredComponent3) => throw null;
+        internal readonly Type[] Types;
+        public RequireComponent(Type requiredComponent) { Types = new[] { requiredComponent }; }
+        public RequireComponent(Type requiredComponent, Type requiredComponent2) { Types = new[] { requiredComponent, requiredComponent2 }; }
+        public RequireComponent(Type requiredComponent, Type requiredComponent2, Type requiredComponent3) { Types = new[] { requiredComponent, requiredComponent2, requiredComponent3 }; }
     }
 }

@@ -1,9 +1,9 @@
 namespace UnityEngine
 {
-    // Scripting Reference: Effector2D.
+    // Scripting Reference: Effector2D (defaults: useColliderMask true, colliderMask every layer).
     public partial class Effector2D : Behaviour
     {
-        public bool useColliderMask { get => throw null; set => throw null; }
-        public int colliderMask { get => throw null; set => throw null; }
+        public bool useColliderMask { get; set; } = true;
+        public int colliderMask { get; set; } = ~0;
     }
 }

@@ -2,11 +2,12 @@ using System;
 
 namespace UnityEngine
 {
-    // Scripting Reference: DefaultExecutionOrder.
+    // Scripting Reference: DefaultExecutionOrder. Twin: UnityTwin.Messages sorts every update by it (then by creation).
     [AttributeUsage(AttributeTargets.Class)]
     public partial class DefaultExecutionOrder : Attribute
     {
-        public DefaultExecutionOrder(int order) => throw null;
-        public int order => throw null;
+        readonly int m_Order;
+        public DefaultExecutionOrder(int order) { m_Order = order; }
+        public int order => m_Order;
     }
 }

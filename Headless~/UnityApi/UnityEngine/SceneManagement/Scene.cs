@@ -1,8 +1,10 @@
 namespace UnityEngine.SceneManagement
 {
-    // Scripting Reference: SceneManagement.Scene.
+    // Scripting Reference: SceneManagement.Scene. Twin: one loaded scene (handle 1); default(Scene) is invalid.
     public partial struct Scene
     {
-        public bool IsValid() => throw null;
+        internal int m_Handle;
+
+        public bool IsValid() => m_Handle != 0;
     }
 }

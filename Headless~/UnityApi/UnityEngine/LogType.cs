@@ -1,0 +1,12 @@
+namespace UnityEngine
+{
+    // Scripting Reference: LogType (values as in Unity).
+    public enum LogType
+    {
+        Error = 0,
+        Assert = 1,
+        Warning = 2,
+        Log = 3,
+        Exception = 4,
+    }
+}
