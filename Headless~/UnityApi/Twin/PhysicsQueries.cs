@@ -9,7 +9,7 @@ namespace UnityTwin
     /// Physics2D's queries over the Box2D world, allocation-free. Casts hit what the user sees: a circle's radius, a polygon or
     /// edge without Box2D's internal 0.01 skin (a box's edgeRadius counts). A shape cast finds, per fixture, the first translation
     /// fraction at which the cast shape touches it, by conservative advancement on b2Distance (exact for convex shapes under
-    /// translation, to 1e-6 world units); rays use b2World::RayCast. One hit per collider (its nearest), sorted by distance.
+    /// translation, to 1e-5 world units); rays use b2World::RayCast. One hit per collider (its nearest), sorted by distance.
     /// A query starting inside a collider reports it at distance 0 with the normal opposite to the direction when
     /// Physics2D.queriesStartInColliders is true (for shape casts see PhysicsSwitches.ShapeCastsHonourStartInColliders).
     /// </summary>
@@ -17,7 +17,8 @@ namespace UnityTwin
     {
         const int k_MaxCandidates = 1024;
         const float k_MaxDistance = 1e5f;   // world units; Unity's Mathf.Infinity is cut here
-        const float k_Tolerance = 1e-6f;    // world units of separation at which a cast counts as touching
+        const float k_Tolerance = 1e-5f;    // world units of separation at which a cast counts as touching
+        const float k_Target = 0.5e-5f;     // the advancement aims this far short of touching, so rounding never crosses into overlap
         const int k_MaxIterations = 40;
 
         static readonly IntPtr[] s_Fixtures = new IntPtr[k_MaxCandidates];
@@ -182,9 +183,11 @@ namespace UnityTwin
                 float gap = d.Distance - radius;
                 if (d.Distance <= 0f)
                 {
-                    // Cores overlap: only possible at the start (the advancement stops at the surfaces before).
+                    // Cores overlap: at the start a start-inside hit; later only through rounding (the advancement aims short),
+                    // which is then the contact.
                     point = new Vector2(d.Bx, d.By);
-                    return lambda <= 0f;
+                    normal = new Vector2(-translation.x, -translation.y).normalized;
+                    return true;
                 }
                 var n = new NVector2(d.Bx - d.Ax, d.By - d.Ay) / d.Distance; // from A toward B
                 if (gap <= k_Tolerance)
@@ -197,7 +200,7 @@ namespace UnityTwin
                 float approach = NVector2.Dot(t, n);
                 if (!(approach > 0f))
                     return false;
-                lambda += gap / approach;
+                lambda += (gap - k_Target) / approach;
                 if (lambda > 1f)
                     return false;
             }
