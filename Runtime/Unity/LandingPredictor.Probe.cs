@@ -7,12 +7,22 @@ namespace Touchdown
     // Building the probe, the physics scene and the arc for one prediction.
     public sealed partial class LandingPredictor
     {
-        // The body's physics scene, so bodies in local physics scenes query their own world.
+        // The body's physics scene, so bodies in local physics scenes query their own world. Scene.GetPhysicsScene2D never returns
+        // an invalid scene: it throws (ArgumentException for an invalid Unity scene, Exception when the scene's physics scene is
+        // gone), so both cases fall back to the default physics scene here instead of escaping a per-frame call.
         PhysicsScene2D PhysicsScene()
         {
             var scene = gameObject.scene;
-            PhysicsScene2D physicsScene = scene.IsValid() ? scene.GetPhysicsScene2D() : Physics2D.defaultPhysicsScene;
-            return physicsScene.IsValid() ? physicsScene : Physics2D.defaultPhysicsScene;
+            if (!scene.IsValid())
+                return Physics2D.defaultPhysicsScene;
+            try
+            {
+                return scene.GetPhysicsScene2D();
+            }
+            catch (Exception)
+            {
+                return Physics2D.defaultPhysicsScene;
+            }
         }
 
         // The serialized primitive, its offset turned with the body and measured from the centre of mass.

@@ -50,6 +50,7 @@ namespace UnityTwin
             Resume(s_WaitingFrame);
             SendAll("LateUpdate");
             SceneGraph.FlushDestroys();
+            Keys.EndFrame();
             FrameCount++;
             EndOfFrame?.Invoke();
         }
@@ -114,6 +115,9 @@ namespace UnityTwin
             EndOfFrame = null;
             EditorCalls.IsPlaying = true;
             PhysicsBridge.Reset();
+            Keys.Reset();
+            Gizmos.ResetState();
+            UnityEditor.Handles.ResetState();
             LogCapture.Clear();
             DrawRecorder.Clear();
         }

@@ -1,11 +1,33 @@
+using System;
+
 namespace UnityEngine
 {
     // Scripting Reference: LineRenderer. SetPositions ignores entries past positionCount, so a larger buffer is fine.
     // The NativeArray/NativeSlice overloads of SetPositions are not declared (no Vector3[] call can bind to them).
+    // Twin: the positions are kept (UnityTwin image tools draw them).
     public partial class LineRenderer : Renderer
     {
-        public int positionCount { get => throw null; set => throw null; }
-        public bool useWorldSpace { get => throw null; set => throw null; }
-        public void SetPositions(Vector3[] positions) => throw null;
+        Vector3[] m_Positions = new Vector3[0];
+        int m_PositionCount;
+
+        public int positionCount
+        {
+            get => m_PositionCount;
+            set
+            {
+                m_PositionCount = Math.Max(0, value);
+                if (m_Positions.Length < m_PositionCount)
+                    Array.Resize(ref m_Positions, m_PositionCount);
+            }
+        }
+        public bool useWorldSpace { get; set; } = true;
+        public void SetPositions(Vector3[] positions)
+        {
+            if (positions == null)
+                return;
+            Array.Copy(positions, m_Positions, Math.Min(positions.Length, m_PositionCount));
+        }
+
+        internal Vector3 GetPositionTwin(int index) => m_Positions[index];
     }
 }

@@ -1,8 +1,8 @@
 namespace UnityEngine
 {
-    // Scripting Reference: Renderer.
+    // Scripting Reference: Renderer. Twin: nothing is rendered; the state is kept for tests and image tools.
     public partial class Renderer : Component
     {
-        public bool enabled { get => throw null; set => throw null; }
+        public bool enabled { get; set; } = true;
     }
 }

@@ -23,6 +23,7 @@ namespace UnityEngine
         }
         public Vector3 eulerAngles { get => rotation.EulerAngles; set => rotation = Quaternion.Euler(value); }
         public Vector3 up { get => rotation.Rotate(Vector3.up); set => rotation = FromTo(Vector3.up, value); }
+        public Vector3 localScale { get => m_LocalScale; set { m_LocalScale = value; Changed(); } }
         public Vector3 lossyScale => m_Parent == null ? m_LocalScale : Vector3.Scale(m_Parent.lossyScale, m_LocalScale);
         public Vector3 TransformPoint(Vector3 position) => LocalToWorld.MultiplyPoint(position);
         public Vector3 TransformVector(Vector3 vector) => LocalToWorld.MultiplyVector(vector);

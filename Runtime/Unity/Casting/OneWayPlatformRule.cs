@@ -21,15 +21,21 @@ namespace Touchdown
             return !effector.useColliderMask || (effector.colliderMask & (1 << bodyLayer)) != 0;
         }
 
+        /// <summary>Narrowest and widest surface arc (degrees) Unity's PlatformEffector2D works with; other values are clamped.</summary>
+        const float k_MinArc = 0.5f, k_MaxArc = 360f;
+
         /// <summary>True when a contact with this normal comes from the open side (outside the surface arc).</summary>
         public static bool PassesThrough(PlatformEffector2D effector, Vector2 normal)
         {
-            // The solid side: surfaceArc degrees centred on the effector's up, turned by rotationalOffset (counter-clockwise).
-            Vector2 up = effector.transform.up;
-            double offset = effector.rotationalOffset * (Math.PI / 180.0);
-            double cos = Math.Cos(offset), sin = Math.Sin(offset);
-            var surfaceUp = new Vector2((float)(up.x * cos - up.y * sin), (float)(up.x * sin + up.y * cos));
-            double halfArc = 0.5 * effector.surfaceArc * (Math.PI / 180.0);
+            // The solid side: surfaceArc degrees (clamped to [0.5, 360]) around the direction Unity's own effector gizmo draws,
+            // TransformVector(sin(−offset), cos(−offset), 0).normalized: the local up turned counter-clockwise by rotationalOffset,
+            // then through the transform's rotation AND scale, so a mirrored or non-uniformly scaled platform turns it as drawn.
+            double offset = -effector.rotationalOffset * (Math.PI / 180.0);
+            Vector3 local = new Vector3((float)Math.Sin(offset), (float)Math.Cos(offset), 0f);
+            Vector2 surfaceUp = ((Vector2)effector.transform.TransformVector(local)).normalized;
+            float arc = effector.surfaceArc;
+            arc = float.IsNaN(arc) ? k_MaxArc : Math.Max(k_MinArc, Math.Min(k_MaxArc, arc));
+            double halfArc = 0.5 * arc * (Math.PI / 180.0);
             return Vector2.Dot(normal, surfaceUp) < Math.Cos(halfArc) - k_ArcTolerance;
         }
     }

@@ -129,11 +129,20 @@ namespace Touchdown.Samples.LandingLegs
             return Physics2D.gravity * (body != null ? body.gravityScale : 1f);
         }
 
+        // Scene.GetPhysicsScene2D throws instead of returning an invalid scene (see LandingPredictor): fall back to the default.
         PhysicsScene2D PhysicsSceneOf()
         {
             var scene = gameObject.scene;
-            PhysicsScene2D physicsScene = scene.IsValid() ? scene.GetPhysicsScene2D() : Physics2D.defaultPhysicsScene;
-            return physicsScene.IsValid() ? physicsScene : Physics2D.defaultPhysicsScene;
+            if (!scene.IsValid())
+                return Physics2D.defaultPhysicsScene;
+            try
+            {
+                return scene.GetPhysicsScene2D();
+            }
+            catch (Exception)
+            {
+                return Physics2D.defaultPhysicsScene;
+            }
         }
 
         bool Initialize()

@@ -14,7 +14,7 @@ namespace Touchdown.Samples.LandingLegs
     /// </summary>
     /// <remarks>
     /// Runs in <c>LateUpdate</c> at execution order <see cref="ExecutionOrder"/>: after the Animator, before 2D Animation's
-    /// IKManager2D (order −2), so LimbSolver2D targets set here are solved in the same frame. Nothing is allocated per frame.
+    /// IKManager2D (order −2 in 2D Animation 9, −10 in newer versions), so LimbSolver2D targets set here are solved in the same frame. Nothing is allocated per frame.
     /// The built-in solver (<see cref="TwoBoneIk"/>) sets the bones' world Z rotations; bones need uniform positive scale.
     /// </remarks>
     [AddComponentMenu("Touchdown/Samples/Landing Leg Rig")]
@@ -22,8 +22,11 @@ namespace Touchdown.Samples.LandingLegs
     [DefaultExecutionOrder(ExecutionOrder)]
     public sealed partial class LandingLegRig : MonoBehaviour
     {
-        /// <summary>Script execution order of the rig: before IKManager2D (−2), after default-order scripts' Update.</summary>
-        public const int ExecutionOrder = -10;
+        /// <summary>
+        /// Script execution order of the rig (−30): strictly before every IKManager2D order (−2 in 2D Animation 9, −10 from
+        /// later versions; an equal order would leave the two in undefined order), after default-order scripts' Update.
+        /// </summary>
+        public const int ExecutionOrder = -30;
 
         const float k_MaxLength = 10f;          // world units
         const float k_MaxHalfLife = 1f;         // seconds

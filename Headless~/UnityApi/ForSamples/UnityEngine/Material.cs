@@ -3,6 +3,8 @@ namespace UnityEngine
     // Scripting Reference: Material.
     public partial class Material : Object
     {
-        public Material(Shader shader) => throw null;
+        public Material(Shader shader) { Shader = shader; }
+
+        internal Shader Shader { get; }
     }
 }

@@ -3,6 +3,6 @@ namespace UnityEngine
     // Scripting Reference: MeshFilter.
     public sealed partial class MeshFilter : Component
     {
-        public Mesh sharedMesh { get => throw null; set => throw null; }
+        public Mesh sharedMesh { get; set; }
     }
 }

@@ -3,7 +3,7 @@ namespace UnityEngine
     // Scripting Reference: Renderer, members only the sample uses (the type is declared in ../../UnityEngine.Display/Renderer.cs).
     public partial class Renderer
     {
-        public Material sharedMaterial { get => throw null; set => throw null; }
-        public int sortingOrder { get => throw null; set => throw null; }
+        public Material sharedMaterial { get; set; }
+        public int sortingOrder { get; set; }
     }
 }
