@@ -10,7 +10,8 @@ namespace UnityTwin
     {
         static readonly HashSet<(IntPtr, IntPtr)> s_Touching = new HashSet<(IntPtr, IntPtr)>();
         static readonly HashSet<(long, long)> s_DisabledPairs = new HashSet<(long, long)>();
-        static readonly List<(IntPtr, IntPtr)> s_Pairs = new List<(IntPtr, IntPtr)>();
+        static readonly Dictionary<(long, long), int> s_PairCount = new Dictionary<(long, long), int>();
+        static readonly List<(long, long)> s_Pairs = new List<(long, long)>();
         static readonly List<Native.ContactEvent> s_Begun = new List<Native.ContactEvent>();
         static readonly List<Native.ContactEvent> s_Ended = new List<Native.ContactEvent>();
         static readonly List<MonoBehaviour> s_Receivers = new List<MonoBehaviour>();
@@ -20,9 +21,21 @@ namespace UnityTwin
 
         static (long, long) Key(long a, long b) => a < b ? (a, b) : (b, a);
 
-        static void ForgetFixture(IntPtr fixture)
+        // A destroyed fixture's contacts end without EndContact events reaching the twin: forget them (no Exit is sent).
+        static void ForgetFixture(IntPtr fixture, long colliderId)
         {
             s_Touching.RemoveWhere(p => p.Item1 == fixture || p.Item2 == fixture);
+            var stale = new List<(long, long)>();
+            foreach (var pair in s_PairCount.Keys)
+            {
+                if (pair.Item1 == colliderId || pair.Item2 == colliderId)
+                    stale.Add(pair);
+            }
+            foreach (var pair in stale)
+            {
+                s_PairCount.Remove(pair);
+                s_DisabledPairs.Remove(pair);
+            }
         }
 
         // Box2D calls this for every touching, non-sensor contact before solving it (from native code, during Step).
@@ -130,8 +143,9 @@ namespace UnityTwin
             return written;
         }
 
-        // After a step: Enter for contacts that began, Stay for those still touching, Exit for those that ended (Unity's order:
-        // every callback after the step). Sensors send the Trigger messages instead.
+        // After a step, per collider pair (a capsule is several fixtures, Unity's colliders one each): Enter when the first of
+        // their fixture contacts began, Stay while any touches, Exit when the last ended. Every callback after the step, as Unity.
+        // Sensors send the Trigger messages instead. A pair a one-way platform let through stays silent until it separates.
         static void DispatchContacts(B2World world)
         {
             s_Begun.Clear();
@@ -139,53 +153,60 @@ namespace UnityTwin
             foreach (Native.ContactEvent e in world.Events)
             {
                 var key = Key(e.FixtureA, e.FixtureB);
+                var pair = Key(e.UserA, e.UserB);
                 if (e.Begin != 0)
                 {
-                    if (s_Touching.Add(key))
+                    if (!s_Touching.Add(key))
+                        continue;
+                    s_PairCount.TryGetValue(pair, out int count);
+                    s_PairCount[pair] = count + 1;
+                    if (count == 0)
                         s_Begun.Add(e);
                 }
-                else if (s_Touching.Remove(key))
+                else if (s_Touching.Remove(key) && s_PairCount.TryGetValue(pair, out int count))
                 {
+                    if (count > 1)
+                    {
+                        s_PairCount[pair] = count - 1;
+                        continue;
+                    }
+                    s_PairCount.Remove(pair);
                     s_Ended.Add(e);
-                    s_DisabledPairs.Remove(Key(e.UserA, e.UserB));
                 }
             }
             foreach (Native.ContactEvent e in s_Begun)
-                Send(e, true, "OnCollisionEnter2D", "OnTriggerEnter2D");
+                Send(e.UserA, e.UserB, e, true, "OnCollisionEnter2D", "OnTriggerEnter2D");
             s_Pairs.Clear();
-            s_Pairs.AddRange(s_Touching);
+            s_Pairs.AddRange(s_PairCount.Keys);
             foreach (var pair in s_Pairs)
             {
-                if (Began(pair))
-                    continue;
-                Collider2D a = ColliderOf(pair.Item1), b = ColliderOf(pair.Item2);
-                if (a == null || b == null)
-                    continue;
-                var e = new Native.ContactEvent { FixtureA = pair.Item1, FixtureB = pair.Item2, UserA = a.m_InstanceId, UserB = b.m_InstanceId, Begin = 1 };
-                Send(e, false, "OnCollisionStay2D", "OnTriggerStay2D");
+                if (!Began(pair))
+                    Send(pair.Item1, pair.Item2, default, false, "OnCollisionStay2D", "OnTriggerStay2D");
             }
             foreach (Native.ContactEvent e in s_Ended)
-                Send(e, false, "OnCollisionExit2D", "OnTriggerExit2D");
+            {
+                Send(e.UserA, e.UserB, default, false, "OnCollisionExit2D", "OnTriggerExit2D");
+                s_DisabledPairs.Remove(Key(e.UserA, e.UserB));
+            }
         }
 
-        static bool Began((IntPtr, IntPtr) pair)
+        static bool Began((long, long) pair)
         {
             foreach (Native.ContactEvent e in s_Begun)
             {
-                if (Key(e.FixtureA, e.FixtureB) == pair)
+                if (Key(e.UserA, e.UserB) == pair)
                     return true;
             }
             return false;
         }
 
-        static void Send(in Native.ContactEvent e, bool withPoints, string collisionMessage, string triggerMessage)
+        static void Send(long idA, long idB, in Native.ContactEvent e, bool withPoints, string collisionMessage, string triggerMessage)
         {
-            Collider2D a = ColliderOf(e.FixtureA), b = ColliderOf(e.FixtureB);
-            if (a == null || b == null)
+            if (!s_ById.TryGetValue(idA, out Collider2D a) || !s_ById.TryGetValue(idB, out Collider2D b))
                 return;
             bool trigger = a.isTrigger || b.isTrigger;
-            if (!trigger && s_DisabledPairs.Contains(Key(a.m_InstanceId, b.m_InstanceId)))
-                return; // a one-way platform let this contact through: no collision
+            if (!trigger && s_DisabledPairs.Contains(Key(idA, idB)))
+                return; // a one-way platform let this pair through: no collision
             SendTo(a, b, e, trigger, withPoints, collisionMessage, triggerMessage);
             SendTo(b, a, e, trigger, withPoints, collisionMessage, triggerMessage);
         }
@@ -197,9 +218,12 @@ namespace UnityTwin
                 argument = other;
             else
             {
-                var points = new ContactPoint2D[withPoints ? e.PointCount : 0];
+                ContactPoint2D[] points;
                 if (withPoints)
+                {
+                    points = new ContactPoint2D[e.PointCount];
                     AddPoints(e, self, points, 0);
+                }
                 else
                     points = CurrentPoints(self, other);
                 Rigidbody2D sb = self.attachedRigidbody, ob = other.attachedRigidbody;

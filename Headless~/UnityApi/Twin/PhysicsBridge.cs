@@ -47,6 +47,7 @@ namespace UnityTwin
             s_ById.Clear();
             s_ByFixture.Clear();
             s_Touching.Clear();
+            s_PairCount.Clear();
             s_DisabledPairs.Clear();
             s_World?.Dispose();
             s_World = null;
@@ -239,7 +240,7 @@ namespace UnityTwin
             foreach (B2Fixture f in collider.m_Fixtures)
             {
                 s_ByFixture.Remove(f.Handle);
-                ForgetFixture(f.Handle);
+                ForgetFixture(f.Handle, collider.m_InstanceId);
                 f.Destroy();
             }
             collider.m_Fixtures.Clear();
