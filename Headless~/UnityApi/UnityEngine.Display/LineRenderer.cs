@@ -28,6 +28,6 @@ namespace UnityEngine
             Array.Copy(positions, m_Positions, Math.Min(positions.Length, m_PositionCount));
         }
 
-        internal Vector3 GetPositionTwin(int index) => m_Positions[index];
+        public Vector3 GetPosition(int index) => index >= 0 && index < m_PositionCount ? m_Positions[index] : Vector3.zero;
     }
 }

@@ -53,7 +53,7 @@ namespace UnityEngine
             return component;
         }
 
-        internal T GetComponent<T>()
+        public T GetComponent<T>()
         {
             foreach (Component c in m_Components)
             {

@@ -1,0 +1,117 @@
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using Touchdown.Samples.LandingLegs;
+using UnityEngine;
+using UnityTwin;
+
+namespace Touchdown.Tests.Headless
+{
+    /// <summary>The Landing Legs sample played on the twin: the auto-jumping character, its rig and its order against 2D IK.</summary>
+    public sealed class SampleTests
+    {
+        const int k_Frames = 500; // 10 s at one 0.02 s fixed step per frame
+
+        [Test]
+        public void Demo_AutoJump_CharacterJumpsAndLandsRepeatedly()
+        {
+            var run = new DemoRun();
+            run.Run(k_Frames);
+
+            Assert.That(run.Rig, Is.Not.Null, "the demo built a character with a rig");
+            int takeOffs = 0;
+            for (int i = 1; i < run.Frames.Count; i++)
+            {
+                bool grounded = run.Frames[i - 1].Prediction.Status == LandingStatus.StartedInside;
+                if (grounded && run.Frames[i].Body.y > run.Frames[i - 1].Body.y + 0.05f)
+                    takeOffs++;
+            }
+            Assert.That(takeOffs, Is.GreaterThanOrEqualTo(3), "auto-jump hops");
+            Assert.That(run.Contacts.Entries.Count, Is.GreaterThanOrEqualTo(3), "landings (OnCollisionEnter2D)");
+            Assert.That(LogCapture.Entries.Where(e => e.Kind == LogKind.Exception || e.Kind == LogKind.Warning).ToList(), Is.Empty);
+        }
+
+        /// <summary>
+        /// Before every touchdown the legs already stand on the prediction: in the frame before the engine's OnCollisionEnter2D the
+        /// IK weight is (nearly) 1, each ankle is on its target (the two-bone IK reached it), the targets lie around the predicted
+        /// contact (half the stance width plus the ankle height, plus 5 cm), and the predicted contact is where the engine touched.
+        /// </summary>
+        [Test]
+        public void Demo_EveryTouchdown_FeetReachThePredictedContactBeforehand()
+        {
+            var run = new DemoRun();
+            run.Run(k_Frames);
+
+            int checkedLandings = 0;
+            foreach (ContactRecorder.Entry landing in run.Contacts.Entries)
+            {
+                int before = run.Frames.FindLastIndex(f => f.FixedSteps < landing.Step);
+                if (before < 1 || landing.Normal.y < 0.64f)
+                    continue; // the first drop onto the start, or a wall
+                DemoRun.FrameState f = run.Frames[before];
+                if (f.Prediction.Status != LandingStatus.Landed)
+                    continue; // stepped off a ledge without a flight
+                checkedLandings++;
+                string where = $"landing at step {landing.Step}, {landing.Point}";
+                Assert.That(f.Weight, Is.GreaterThan(0.9f), where);
+                Assert.That((f.FrontFoot - f.FrontTarget).magnitude, Is.LessThan(0.01f), "front ankle on its target, " + where);
+                Assert.That((f.BackFoot - f.BackTarget).magnitude, Is.LessThan(0.01f), "back ankle on its target, " + where);
+                float reach = 0.5f * 0.3f + 0.08f + 0.05f;
+                Assert.That((f.FrontTarget - f.Prediction.Point).magnitude, Is.LessThan(reach), "front target near the prediction, " + where);
+                Assert.That((f.BackTarget - f.Prediction.Point).magnitude, Is.LessThan(reach), "back target near the prediction, " + where);
+                Assert.That((f.Prediction.Point - landing.Point).magnitude, Is.LessThan(0.2f), "prediction near the engine's contact, " + where);
+            }
+            Assert.That(checkedLandings, Is.GreaterThanOrEqualTo(3));
+        }
+
+        [Test]
+        public void Demo_PhysicsSceneInvalid_RigAndPredictorLogNoException()
+        {
+            var run = new DemoRun();
+            run.Run(100, beforeFirstFrame: () => SceneGraph.PhysicsSceneInvalid = true);
+
+            Assert.That(LogCapture.Entries.Where(e => e.Kind == LogKind.Exception).ToList(), Is.Empty);
+            Assert.That(run.Frames.FindAll(f => f.Prediction.Status == LandingStatus.Landed || f.Prediction.Status == LandingStatus.StartedInside),
+                Is.Not.Empty, "predictions still found the ground through the default physics scene");
+        }
+
+        /// <summary>
+        /// A stand-in for IKManager2D at its newer order −10, created before the rig (so an equal order would run it first): in
+        /// LateUpdate it must already see the target the rig set in this frame.
+        /// </summary>
+        [Test]
+        public void Demo_IKManagerAtMinus10_SeesTheTargetsTheRigSetThisFrame()
+        {
+            var ik = new GameObject("IK Manager").AddComponent<IKManagerStandIn>();
+            var run = new DemoRun();
+            run.Run(200);
+
+            ik.Stop = true;
+            Assert.That(ik.Seen.Count, Is.GreaterThan(100));
+            for (int i = 0; i < ik.Seen.Count && i < run.Frames.Count; i++)
+                Assert.That(ik.Seen[i], Is.EqualTo(run.Frames[run.Frames.Count - ik.Seen.Count + i].FrontTarget), $"frame {i}");
+        }
+
+        [DefaultExecutionOrder(-10)]
+        sealed class IKManagerStandIn : MonoBehaviour
+        {
+            public readonly List<Vector2> Seen = new List<Vector2>();
+            public bool Stop;
+            LandingLegRig m_Rig;
+
+            void LateUpdate()
+            {
+                if (Stop)
+                    return;
+                if (m_Rig == null)
+                {
+                    foreach (GameObject go in SceneGraph.Objects)
+                        m_Rig = m_Rig != null ? m_Rig : go.GetComponent<LandingLegRig>();
+                    if (m_Rig == null)
+                        return;
+                }
+                Seen.Add(m_Rig.FrontTarget);
+            }
+        }
+    }
+}
