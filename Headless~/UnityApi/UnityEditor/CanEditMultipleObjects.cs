@@ -6,6 +6,6 @@ namespace UnityEditor
     [AttributeUsage(AttributeTargets.Class, AllowMultiple = false, Inherited = false)]
     public sealed partial class CanEditMultipleObjects : Attribute
     {
-        public CanEditMultipleObjects() => throw null;
+        public CanEditMultipleObjects() { }
     }
 }

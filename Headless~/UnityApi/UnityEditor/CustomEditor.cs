@@ -6,7 +6,7 @@ namespace UnityEditor
     [AttributeUsage(AttributeTargets.Class, AllowMultiple = true, Inherited = false)]
     public partial class CustomEditor : Attribute
     {
-        public CustomEditor(Type inspectedType) => throw null;
-        public CustomEditor(Type inspectedType, bool editorForChildClasses) => throw null;
+        public CustomEditor(Type inspectedType) { }
+        public CustomEditor(Type inspectedType, bool editorForChildClasses) { }
     }
 }

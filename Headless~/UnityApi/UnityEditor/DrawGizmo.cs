@@ -6,7 +6,7 @@ namespace UnityEditor
     [AttributeUsage(AttributeTargets.Method, AllowMultiple = false)]
     public sealed partial class DrawGizmo : Attribute
     {
-        public DrawGizmo(GizmoType gizmo) => throw null;
-        public DrawGizmo(GizmoType gizmo, Type drawnGizmoType) => throw null;
+        public DrawGizmo(GizmoType gizmo) { }
+        public DrawGizmo(GizmoType gizmo, Type drawnGizmoType) { }
     }
 }

@@ -6,6 +6,6 @@ namespace UnityEditor
     [AttributeUsage(AttributeTargets.Method)]
     public sealed partial class SettingsProviderAttribute : Attribute
     {
-        public SettingsProviderAttribute() => throw null;
+        public SettingsProviderAttribute() { }
     }
 }

@@ -5,7 +5,7 @@ namespace UnityEngine
     // Scripting Reference: AddComponentMenu.
     public sealed partial class AddComponentMenu : Attribute
     {
-        public AddComponentMenu(string menuName) => throw null;
-        public AddComponentMenu(string menuName, int order) => throw null;
+        public AddComponentMenu(string menuName) { }
+        public AddComponentMenu(string menuName, int order) { }
     }
 }

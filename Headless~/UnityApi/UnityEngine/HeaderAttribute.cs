@@ -10,6 +10,6 @@ namespace UnityEngine
 #endif
     public partial class HeaderAttribute : PropertyAttribute
     {
-        public HeaderAttribute(string header) => throw null;
+        public HeaderAttribute(string header) { }
     }
 }

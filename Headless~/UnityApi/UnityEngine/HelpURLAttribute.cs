@@ -6,6 +6,6 @@ namespace UnityEngine
     [AttributeUsage(AttributeTargets.Class, AllowMultiple = false)]
     public partial class HelpURLAttribute : Attribute
     {
-        public HelpURLAttribute(string url) => throw null;
+        public HelpURLAttribute(string url) { }
     }
 }

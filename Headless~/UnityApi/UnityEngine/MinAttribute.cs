@@ -10,6 +10,6 @@ namespace UnityEngine
 #endif
     public sealed partial class MinAttribute : PropertyAttribute
     {
-        public MinAttribute(float min) => throw null;
+        public MinAttribute(float min) { }
     }
 }

@@ -10,6 +10,6 @@ namespace UnityEngine
 #endif
     public sealed partial class RangeAttribute : PropertyAttribute
     {
-        public RangeAttribute(float min, float max) => throw null;
+        public RangeAttribute(float min, float max) { }
     }
 }

@@ -6,6 +6,6 @@ namespace UnityEngine
     [AttributeUsage(AttributeTargets.All, Inherited = true, AllowMultiple = false)]
     public partial class TooltipAttribute : PropertyAttribute
     {
-        public TooltipAttribute(string tooltip) => throw null;
+        public TooltipAttribute(string tooltip) { }
     }
 }
