@@ -29,6 +29,8 @@ namespace Touchdown.Tests.Headless
             public LandingPrediction Prediction;
             /// <summary>Every leg-drawing LineRenderer's points (world), for the image strip.</summary>
             public List<(Color Color, Vector3[] Points)> Lines;
+            /// <summary>Every mesh triangle (world), for the image strip.</summary>
+            public List<(Color Color, Vector3[] Triangle)> Meshes;
         }
 
         /// <summary>The frames, in order.</summary>
@@ -94,7 +96,10 @@ namespace Touchdown.Tests.Headless
                 Prediction = Predictor.LastPrediction,
             };
             if (recordLines)
+            {
                 state.Lines = TwinImages.Lines();
+                state.Meshes = TwinImages.Meshes();
+            }
             Frames.Add(state);
         }
     }

@@ -26,6 +26,28 @@ namespace Touchdown.Tests.Headless
             return lines;
         }
 
+        /// <summary>Every active MeshFilter's triangles in world space with their first vertex's colour.</summary>
+        public static List<(Color Color, Vector3[] Triangle)> Meshes()
+        {
+            var triangles = new List<(Color, Vector3[])>();
+            foreach (GameObject go in SceneGraph.Objects)
+            {
+                MeshFilter filter = go.GetComponent<MeshFilter>();
+                if (filter == null || filter.sharedMesh == null || !go.activeInHierarchy)
+                    continue;
+                Mesh mesh = filter.sharedMesh;
+                Vector3[] v = mesh.vertices;
+                int[] t = mesh.triangles;
+                Color[] c = mesh.colors;
+                for (int i = 0; i + 2 < t.Length; i += 3)
+                {
+                    var tri = new[] { go.transform.TransformPoint(v[t[i]]), go.transform.TransformPoint(v[t[i + 1]]), go.transform.TransformPoint(v[t[i + 2]]) };
+                    triangles.Add((c.Length > t[i] ? c[t[i]] : Color.white, tri));
+                }
+            }
+            return triangles;
+        }
+
         static Vector3 Position(LineRenderer line, int index)
         {
             Vector3 p = line.GetPosition(index);
