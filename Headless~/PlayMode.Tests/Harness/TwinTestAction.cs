@@ -10,7 +10,7 @@ namespace Touchdown.Tests.Headless
     /// <summary>
     /// What the Unity Test Framework's PlayMode runner does around every test, for the twin: a fresh player before the test
     /// (<see cref="PlayerLoop.ResetWorld"/>), and after it a failure for any error or exception logged and not expected with
-    /// LogAssert. Applied to every test of the assembly.
+    /// LogAssert. Applied to every test of the assembly. With <c>TOUCHDOWN_BOX2D=off</c> every test reports itself ignored (NOT RUN).
     /// </summary>
     [AttributeUsage(AttributeTargets.Assembly)]
     public sealed class TwinTestAction : Attribute, ITestAction
@@ -21,6 +21,8 @@ namespace Touchdown.Tests.Headless
         /// <inheritdoc />
         public void BeforeTest(ITest test)
         {
+            if (Touchdown.Box2D.Box2DLibrary.SkippedOnPurpose)
+                Assert.Ignore("NOT RUN: TOUCHDOWN_BOX2D=off builds without the Box2D shim the twin's physics needs.");
             Touchdown.Box2D.Box2DLibrary.Require();
             PlayerLoop.ResetWorld();
             LogExpectations.Clear();
