@@ -21,7 +21,7 @@ namespace UnityTwin
         /// <summary>Length of the next frames (seconds); 0 or less means one fixed step per frame.</summary>
         public static float FrameDeltaTime { get; set; }
 
-        /// <summary>Frames run since <see cref="ResetWorld"/>.</summary>
+        /// <summary>Frames started since <see cref="ResetWorld"/> (the running frame included).</summary>
         public static int FrameCount { get; private set; }
 
         /// <summary>Fixed steps run since <see cref="ResetWorld"/>.</summary>
@@ -37,6 +37,7 @@ namespace UnityTwin
         public static void Frame()
         {
             float frame = FrameDeltaTime > 0f ? FrameDeltaTime : Time.fixedDeltaTime;
+            FrameCount++; // Unity counts a frame from its start (Time.frameCount)
             SendStarts();
             Time.s_DeltaTime = frame;
             Time.s_Time += frame;
@@ -51,7 +52,6 @@ namespace UnityTwin
             SendAll("LateUpdate");
             SceneGraph.FlushDestroys();
             Keys.EndFrame();
-            FrameCount++;
             EndOfFrame?.Invoke();
         }
 
