@@ -25,6 +25,21 @@ namespace Touchdown
         public AnalyticTrajectory Curve;
         public float Tolerance;
 
+        /// <summary>Fixed-step model: a segment's exact hit becomes a contact only by the engine's rules (<see cref="EngineContact"/>).</summary>
+        public bool EngineRule;
+
+        /// <summary>The collision detection mode <see cref="EngineContact"/> follows.</summary>
+        public CollisionDetection Detection;
+
+        /// <summary>Steps simulated before this block (its sample 0 is the pose after them).</summary>
+        public int StepBase;
+
+        /// <summary>The last step the search may report (the window, <see cref="PredictionSettings.EffectiveSteps"/>).</summary>
+        public int LastStep;
+
+        /// <summary>Set by <see cref="EngineContact"/>: 1 when the contact of segment k registers in step k + 2 (at pose k + 1), else 0.</summary>
+        public int Delay;
+
         public int Casts;
         public int RefinementBudget;
     }
@@ -62,7 +77,10 @@ namespace Touchdown
             if (hi - lo == 1)
             {
                 segment = lo;
-                return CastSegment(ref caster, ref block, lo, out hit, out hitTime);
+                // A hit the engine would not register (a fixed-step body passing within the skin without touching, or
+                // through thin geometry in discrete mode) counts as a miss: the search goes on with the next segment.
+                return CastSegment(ref caster, ref block, lo, out hit, out hitTime)
+                    && (!block.EngineRule || EngineContact.Resolve(ref caster, ref block, lo, ref hit, ref hitTime));
             }
 
             if (probe)

@@ -26,8 +26,17 @@ namespace Touchdown
             Span<Vector2> positions = stackalloc Vector2[k_MaxBlock + 1];
             Span<Vector2> velocities = stackalloc Vector2[k_MaxBlock + 1];
             var integrator = new FixedStepIntegrator(launch, settings);
-            var block = new SearchBlock { Positions = positions, Step = settings.FixedDeltaTime, Skin = settings.ContactOffset, Tolerance = settings.RefinementTolerance };
             int steps = settings.EffectiveSteps;
+            var block = new SearchBlock
+            {
+                Positions = positions,
+                Step = settings.FixedDeltaTime,
+                Skin = settings.ContactOffset,
+                Tolerance = settings.RefinementTolerance,
+                EngineRule = true,
+                Detection = settings.CollisionDetection,
+                LastStep = steps,
+            };
             int done = 0;
             int size = k_FirstBlock;
 
@@ -53,14 +62,16 @@ namespace Touchdown
                 {
                     block.Positions = positions.Slice(0, n + 1);
                     block.StartTime = done * (double)settings.FixedDeltaTime;
+                    block.StepBase = done;
                     if (BlockSearch.FirstHit(ref caster, ref block, 0, n, true, out int segment, out CastHit hit, out float time))
                     {
-                        for (int i = 1; i <= segment; i++)
+                        // Delay 1: registered at pose segment + 1 by the next step's collide phase (EngineContact).
+                        for (int i = 1; i <= segment + block.Delay; i++)
                             path.Add(positions[i]);
                         if (!InsideWorld(hit))
                             return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
                         path.Add(hit.Centroid);
-                        return Contact(hit, time, done + segment + 1, velocities[segment + 1], gravity, settings, block.Casts);
+                        return Contact(hit, time, done + segment + 1 + block.Delay, velocities[segment + 1], gravity, settings, block.Casts);
                     }
                     for (int i = 1; i <= n; i++)
                         path.Add(positions[i]);

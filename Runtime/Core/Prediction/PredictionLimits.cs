@@ -62,10 +62,12 @@ namespace Touchdown
 
         /// <summary>
         /// The most casts one prediction can issue for a given number of steps: block casting is a binary search over at
-        /// most two casts per step, and refinement spends at most <see cref="MaxRefinementCasts"/> more. Bounded work: no prediction hangs.
+        /// most two casts per step, the fixed-step model spends at most two more per step deciding whether and when the engine
+        /// registers a hit (see <c>Documentation~/how-it-works.md</c>), and refinement spends at most
+        /// <see cref="MaxRefinementCasts"/> more. Bounded work: no prediction hangs.
         /// </summary>
         /// <param name="steps">The effective step limit of the prediction (≤ <see cref="MaxSteps"/>).</param>
         /// <returns>An upper bound on <see cref="LandingResult.CastCount"/>.</returns>
-        public static int MaxCasts(int steps) => 2 * steps + MaxRefinementCasts;
+        public static int MaxCasts(int steps) => 4 * steps + MaxRefinementCasts;
     }
 }

@@ -46,10 +46,10 @@ namespace Touchdown.Tests
             var result = LandingSolver.Predict(new LaunchState(p0, v0, k_Gravity, gravityScale, damping), Settings(), ref caster);
 
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
-            Assert.That(result.Step, Is.EqualTo(expected.Step), "the physics step in which the body comes within the contact skin");
+            Assert.That(result.Step, Is.EqualTo(expected.Step), "the physics step in which Box2D registers the contact");
             Assert.That(result.Time, Is.EqualTo(expected.Time).Within(2e-5));
             Assert.That(result.BodyPosition.X, Is.EqualTo(expected.X).Within(1e-3));
-            Assert.That(result.BodyPosition.Y, Is.EqualTo(k_Skin).Within(1e-4), "the centre stops one skin above the ground");
+            Assert.That(result.BodyPosition.Y, Is.EqualTo(expected.Y).Within(1e-4), "the TOI stop height, or the pose the collide phase sees");
             Assert.That(result.ImpactVelocity.Y, Is.EqualTo(expected.VY).Within(1e-3));
         }
 
@@ -90,8 +90,9 @@ namespace Touchdown.Tests
             // 300 m/s down with a 100 m/s cap at h = 0.02: exactly 2 m per step, so 20 m takes 10 steps.
             var caster = new SegmentTestCaster(Flat());
             var result = LandingSolver.Predict(new LaunchState(new Vector2(0f, 20f), new Vector2(0f, -300f), k_Gravity), Settings(), ref caster);
+            // Step 10 ends exactly on the ground, below the TOI target T = max(slop, skin − 3·slop) = 0.005: stopped at T.
             Assert.That(result.Step, Is.EqualTo(10));
-            Assert.That(result.Time, Is.EqualTo((9 + (2.0 - k_Skin) / 2.0) * k_H).Within(1e-5));
+            Assert.That(result.Time, Is.EqualTo((9 + (2.0 - Reference.LinearSlop) / 2.0) * k_H).Within(1e-5));
             Assert.That(result.ImpactVelocity.Y, Is.EqualTo(-100f).Within(1e-3), "the cap scales the velocity itself, so it persists");
         }
 
@@ -104,18 +105,18 @@ namespace Touchdown.Tests
             var result = LandingSolver.Predict(new LaunchState(new Vector2(0f, 30f), Vector2.Zero, k_Gravity), settings, ref caster);
             Assert.That(result.ImpactVelocity.Y, Is.EqualTo(-5f).Within(1e-5));
             // Independent: speed after n steps is min(n·g·h, 5); the height fallen is h·Σ speeds.
-            double y = 30, target = k_Skin;
-            int n = 0;
+            double y = 30;
+            int n = 0, step = 0;
             double time = double.NaN;
             while (double.IsNaN(time))
             {
                 n++;
                 double v = Math.Min(n * 9.81 * k_H, 5.0);
                 double next = y - k_H * v;
-                if (next <= target) time = (n - 1 + (y - target) / (y - next)) * k_H;
+                if (Reference.Box2DRegisters(n, y, next, k_Skin, out step, out double f, out _)) time = (n - 1 + f) * k_H;
                 y = next;
             }
-            Assert.That(result.Step, Is.EqualTo(n));
+            Assert.That(result.Step, Is.EqualTo(step));
             Assert.That(result.Time, Is.EqualTo(time).Within(1e-4));
         }
 
@@ -125,8 +126,8 @@ namespace Touchdown.Tests
             var settings = Settings();
             settings.RiseGravityMultiplier = 0.5f;
             settings.FallGravityMultiplier = 2.5f;
-            double y = 0.5, vy = 8, target = k_Skin;
-            int n = 0;
+            double y = 0.5, vy = 8;
+            int n = 0, step = 0;
             double time = double.NaN;
             while (double.IsNaN(time) && n < 1000)
             {
@@ -134,12 +135,12 @@ namespace Touchdown.Tests
                 double multiplier = vy > 0 ? 0.5 : 2.5; // rising means moving against gravity
                 vy += k_H * -9.81 * multiplier;
                 double next = y + k_H * vy;
-                if (next <= target) time = (n - 1 + (y - target) / (y - next)) * k_H;
+                if (Reference.Box2DRegisters(n, y, next, k_Skin, out step, out double f, out _)) time = (n - 1 + f) * k_H;
                 y = next;
             }
             var caster = new SegmentTestCaster(Flat());
             var result = LandingSolver.Predict(new LaunchState(new Vector2(0f, 0.5f), new Vector2(1f, 8f), k_Gravity), settings, ref caster);
-            Assert.That(result.Step, Is.EqualTo(n));
+            Assert.That(result.Step, Is.EqualTo(step));
             Assert.That(result.Time, Is.EqualTo(time).Within(1e-4));
         }
 
@@ -176,18 +177,7 @@ namespace Touchdown.Tests
             var launch = new LaunchState(new Vector2(0f, 1f), new Vector2(3f, 13f), k_Gravity);
             var settings = Settings();
 
-            var integrator = new FixedStepIntegrator(launch, settings);
-            var hook = new NoExtraAcceleration();
-            int step = 0, perStepCasts = 0;
-            CastHit expected = default;
-            while (step < 2000)
-            {
-                Vector2 from = integrator.Position;
-                integrator.Step(ref hook);
-                step++;
-                perStepCasts++;
-                if (world.Cast(new SweepQuery(from, integrator.Position, k_Skin, false), out expected)) break;
-            }
+            int step = PerStepLoop.FirstContact(world, launch, settings, out CastHit expected, out int perStepCasts);
 
             var caster = new SegmentTestCaster(world);
             var result = LandingSolver.Predict(launch, settings, ref caster);

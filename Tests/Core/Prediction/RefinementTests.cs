@@ -77,20 +77,8 @@ namespace Touchdown.Tests
                 var settings = PredictionSettings.Default;
                 settings.MaxSteps = 400;
 
-                var integrator = new FixedStepIntegrator(launch, settings);
-                var hook = new NoExtraAcceleration();
-                int expectedStep = 0;
-                CastHit expected = default;
-                for (int step = 1; step <= settings.MaxSteps; step++)
-                {
-                    Vector2 from = integrator.Position;
-                    integrator.Step(ref hook);
-                    if (world.Cast(new SweepQuery(from, integrator.Position, settings.ContactOffset, false), out expected))
-                    {
-                        expectedStep = step;
-                        break;
-                    }
-                }
+                settings.CollisionDetection = scene % 2 == 0 ? CollisionDetection.Continuous : CollisionDetection.Discrete;
+                int expectedStep = PerStepLoop.FirstContact(world, launch, settings, out CastHit expected, out _);
 
                 var caster = new SegmentTestCaster(world);
                 var result = LandingSolver.Predict(launch, settings, ref caster);
@@ -101,7 +89,8 @@ namespace Touchdown.Tests
                     checkedScenes++;
                 }
             }
-            Assert.That(checkedScenes, Is.GreaterThan(200), "most random scenes should land");
+            // Discrete scenes (odd ones) mostly pass through the thin chain: a point body ends a step within its 0.01 skin rarely.
+            Assert.That(checkedScenes, Is.GreaterThan(100), "most continuous scenes should land");
         }
     }
 }

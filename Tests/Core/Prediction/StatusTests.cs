@@ -262,12 +262,13 @@ namespace Touchdown.Tests
         [Test]
         public void ContactBeyondTheWorldLimit_IsLeftWorld()
         {
-            // The path runs along y = −1e7 (exactly at the limit); the skin reaches a post whose top is one unit beyond it.
+            // The body falls one unit per step onto y = −1e7 (exactly at the limit), where the skin reaches a floor one unit
+            // beyond it: the engine registers that pose (the next step's collide phase), with a contact point outside the limit.
             var settings = PredictionSettings.Default;
             settings.ContactOffset = 1f;
             var world = new SegmentTestWorld();
-            world.Add(new Vector2(5f, -10000002f), new Vector2(5f, -10000001f));
-            var result = Predict(new LaunchState(new Vector2(0f, -1e7f), new Vector2(10f, 0f), Vector2.Zero), settings, world);
+            world.Add(new Vector2(-1f, -10000001f), new Vector2(1f, -10000001f));
+            var result = Predict(new LaunchState(new Vector2(0f, -9999997f), new Vector2(0f, -50f), Vector2.Zero), settings, world);
             Assert.That(result.Status, Is.EqualTo(LandingStatus.LeftWorld));
         }
 

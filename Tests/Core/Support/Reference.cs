@@ -65,16 +65,49 @@ namespace Touchdown.Tests
             return (0, double.NaN);
         }
 
+        /// <summary>Box2D's <c>b2_linearSlop</c> (m), the unit of its contact tolerances.</summary>
+        public const double LinearSlop = 0.005;
+
+        /// <summary>
+        /// When Box2D registers a body that moves from height <paramref name="y"/> to <paramref name="next"/> above flat
+        /// ground during step <paramref name="n"/> (continuous collision), written from Box2D 2.4's step order: the TOI
+        /// phase of step n when the step ends below T − tolerance, T = max(slop, skin − 3·slop) and tolerance = slop/4
+        /// (both capped by the skin), the body stopped at height T; otherwise the collide phase of step n + 1 when the step
+        /// ends within the skin, at the height it ended. <paramref name="fraction"/> is where along the step the body is then.
+        /// </summary>
+        public static bool Box2DRegisters(int n, double y, double next, double skin, out int step, out double fraction, out double height)
+        {
+            double target = Math.Min(skin, Math.Max(LinearSlop, skin - 3 * LinearSlop));
+            double tolerance = Math.Min(LinearSlop / 4, target);
+            step = 0;
+            fraction = height = double.NaN;
+            if (next <= target - tolerance)
+            {
+                step = n;
+                fraction = Math.Max(0, (y - target) / (y - next));
+                height = target;
+                return true;
+            }
+            if (next <= skin)
+            {
+                step = n + 1;
+                fraction = 1;
+                height = next;
+                return true;
+            }
+            return false;
+        }
+
         /// <summary>
         /// Box2D v2.4's recurrence for a free body, from scratch in double: per step v = (v + h·a)/(1 + h·c), speed capped,
-        /// x += h·v. Returns the first step n whose end point is within <paramref name="skin"/> above y = groundY, and the
-        /// time at which the segment reaches that height.
+        /// x += h·v, until <see cref="Box2DRegisters"/> says the engine registers the contact with the ground y =
+        /// <paramref name="groundY"/>. Returns that step, the time and place of the body then, and its velocity.
         /// </summary>
-        public static (int Step, double Time, double X, double VY) Box2DOnFlatGround(
+        public static (int Step, double Time, double X, double VY, double Y) Box2DOnFlatGround(
             Vector2 p0, Vector2 v0, Vector2 g, double h, double damping, double skin, double groundY, int maxSteps,
             double maxSpeed = double.PositiveInfinity)
         {
-            double x = p0.X, y = p0.Y, vx = v0.X, vy = v0.Y, target = groundY + skin;
+            double x = p0.X, y = p0.Y, vx = v0.X, vy = v0.Y;
             for (int n = 1; n <= maxSteps; n++)
             {
                 vx = (vx + h * g.X) / (1 + h * damping);
@@ -82,14 +115,11 @@ namespace Touchdown.Tests
                 double speed = Math.Sqrt(vx * vx + vy * vy);
                 if (speed > maxSpeed) { vx *= maxSpeed / speed; vy *= maxSpeed / speed; }
                 double nx = x + h * vx, ny = y + h * vy;
-                if (y > target && ny <= target)
-                {
-                    double f = (y - target) / (y - ny);
-                    return (n, (n - 1 + f) * h, x + f * (nx - x), vy);
-                }
+                if (Box2DRegisters(n, y - groundY, ny - groundY, skin, out int step, out double f, out double height))
+                    return (step, (n - 1 + f) * h, x + f * (nx - x), vy, groundY + height);
                 x = nx; y = ny;
             }
-            return (0, double.NaN, double.NaN, double.NaN);
+            return (0, double.NaN, double.NaN, double.NaN, double.NaN);
         }
 
         /// <summary>Rotates <paramref name="v"/> by <paramref name="degrees"/> counter-clockwise.</summary>

@@ -1,0 +1,48 @@
+using System;
+using System.Numerics;
+
+namespace Touchdown.Tests
+{
+    /// <summary>
+    /// The plain per-step loop the block search must equal: integrate one step, cast that step's segment with the skin,
+    /// and on a hit apply Box2D's registration rule step by step (how-it-works.md): continuous collision registers the
+    /// step whose sweep gets below T − tolerance from a surface (T = max(slop, skin − 3·slop), tolerance slop/4, both capped by
+    /// the skin), otherwise the next step when the step ends within the skin; discrete collision only the latter.
+    /// </summary>
+    public static class PerStepLoop
+    {
+        /// <summary>The registered step (0 for none), the hit that decided it and the casts spent, one segment at a time.</summary>
+        public static int FirstContact(SegmentTestWorld world, in LaunchState launch, in PredictionSettings settings, out CastHit hit, out int casts)
+        {
+            var integrator = new FixedStepIntegrator(launch, settings);
+            var hook = new NoExtraAcceleration();
+            double skin = settings.ContactOffset;
+            float target = (float)Math.Min(skin, Math.Max(Reference.LinearSlop, skin - 3 * Reference.LinearSlop));
+            float tolerance = (float)Math.Min(Reference.LinearSlop / 4, target);
+            casts = 0;
+            hit = default;
+            for (int step = 1; step <= settings.EffectiveSteps; step++)
+            {
+                Vector2 from = integrator.Position;
+                integrator.Step(ref hook);
+                Vector2 to = integrator.Position;
+                casts++;
+                if (!world.Cast(new SweepQuery(from, to, settings.ContactOffset, false), out hit))
+                    continue;
+                if (hit.StartedInside)
+                    return step;
+                casts++;
+                if (settings.CollisionDetection == CollisionDetection.Continuous
+                    && world.Cast(new SweepQuery(from, to, target - tolerance, false), out hit))
+                    return step;
+                if (step == settings.EffectiveSteps)
+                    return 0;
+                casts++;
+                if (world.Cast(new SweepQuery(to, to, settings.ContactOffset, false), out hit))
+                    return step + 1;
+            }
+            hit = default;
+            return 0;
+        }
+    }
+}
