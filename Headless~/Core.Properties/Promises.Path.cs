@@ -43,8 +43,11 @@ namespace Touchdown.Properties
                 // rebuilt with the integrator's float operation x + h·v: near the float resolution of x it can differ from h·v
                 // in direction, or vanish. The reference caster treats sweeps shorter than about 1e-6 world units as no motion
                 // (it then reports any surface it touches), so only longer sweeps are checked.
+                // A contact the engine registers at a pose (the collide phase of the next step) may be with a surface the
+                // body moves away from or along: Box2D's manifold does not look at the motion. Only sweep contacts are checked.
                 Vector2 swept = (previous + move) - previous;
-                if (q.Caster == CasterChoice.Reference && swept.Length() > 1e-5f)
+                bool atPose = r.Step >= 2 && ResultBits.Same(previous, r.BodyPosition);
+                if (q.Caster == CasterChoice.Reference && swept.Length() > 1e-5f && !atPose)
                     Ensure(Vector2.Dot(r.Normal, swept) <= 1e-4f * swept.Length(), "Normal opposes the swept motion (reference caster)", r);
             }
             else
@@ -88,18 +91,52 @@ namespace Touchdown.Properties
         }
 
         /// <summary>
-        /// The block search promises the result of casting every segment, one by one. For the fixed-step and paper models
-        /// (which cast chords exactly, no refinement) every path segment before the contact's own is cast exactly here, through
-        /// a fresh caster: each must miss. A hit here means a conservative cast missed what an exact one finds, in the
-        /// solver's span bounds or in the caster's conservative mode.
+        /// The block search promises the result of casting every segment, one by one. For the paper model (which casts
+        /// chords exactly, no refinement) every path segment before the contact's own is cast exactly here, through a fresh
+        /// caster: each must miss. For the fixed-step model the engine's registration rule (how-it-works.md) must not have
+        /// fired earlier: no earlier step's sweep gets within the TOI decision distance T − tolerance of a surface (continuous
+        /// mode; T = max(slop, skin − 3·slop), tolerance slop/4, both capped by the skin), and no earlier step ends within the
+        /// skin. A hit here means a conservative cast missed what an exact one finds, in the solver's span bounds or in the
+        /// caster's conservative mode.
         /// </summary>
         static void BruteForce(Query q, QueryRunner runner, ReadOnlySpan<Vector2> path, int points, in LandingResult r)
         {
-            float skin = q.Settings.Model == MotionModel.FixedStep ? q.Settings.ContactOffset : 0f;
+            if (q.Settings.Model != MotionModel.FixedStep)
+            {
+                for (int i = 1; i < points; i++)
+                {
+                    if (runner.Cast(new SweepQuery(path[i - 1], path[i], 0f, false), out CastHit hit))
+                        Ensure(false, "no segment before the reported one is hit when cast on its own (detail: segment, fraction)", r, i, hit.Fraction);
+                }
+                return;
+            }
+
+            float skin = q.Settings.ContactOffset;
+            const float slop = 0.005f; // Box2D's b2_linearSlop
+            float target = Math.Min(skin, Math.Max(slop, skin - 3f * slop));
+            float decision = target - Math.Min(slop / 4f, target);
+            bool continuous = q.Settings.CollisionDetection == CollisionDetection.Continuous;
+            // The last point searched is exempt when the contact was registered there (the next step's collide phase) or
+            // when nothing was found (its registration would fall in the step after the window). So are the first poses while
+            // the body is still within the skin of what it started touching: the surface it leaves is not a landing.
+            bool contact = r.Status == LandingStatus.Landed || r.Status == LandingStatus.StartedInside;
+            bool lastExempt = !contact || (r.Step >= 2 && ResultBits.Same(path[points - 1], r.BodyPosition));
+            bool leaving = runner.Cast(new SweepQuery(path[0], path[0], skin, false), out _);
             for (int i = 1; i < points; i++)
             {
-                if (runner.Cast(new SweepQuery(path[i - 1], path[i], skin, false), out CastHit hit))
-                    Ensure(false, "no segment before the reported one is hit when cast on its own (detail: segment, fraction)", r, i, hit.Fraction);
+                // The rule applies where the step's exact skin sweep hits (the body approaches a surface): a body gliding
+                // within the skin of a surface without approaching it is not looked for (how-it-works.md).
+                if (!runner.Cast(new SweepQuery(path[i - 1], path[i], skin, false), out _))
+                {
+                    leaving = false;
+                    continue;
+                }
+                if (continuous && runner.Cast(new SweepQuery(path[i - 1], path[i], decision, false), out CastHit toi))
+                    Ensure(false, "no step before the reported one gets within the TOI decision distance (detail: segment, fraction)", r, i, toi.Fraction);
+                bool within = (i < points - 1 || !lastExempt) && runner.Cast(new SweepQuery(path[i], path[i], skin, false), out _);
+                leaving &= within;
+                if (within && !leaving)
+                    Ensure(false, "no step before the reported one ends within the skin (detail: step)", r, i);
             }
         }
 
