@@ -72,7 +72,8 @@ namespace Touchdown
 
         /// <summary>
         /// The core settings this component predicts with, read now: the serialized fields plus <c>Time.fixedDeltaTime</c>,
-        /// <c>Physics2D.defaultContactOffset</c> and <c>Physics2D.maxTranslationSpeed</c>. The one place fields map to the core.
+        /// <c>Physics2D.defaultContactOffset</c>, <c>Physics2D.maxTranslationSpeed</c> and the Rigidbody2D's
+        /// <c>collisionDetectionMode</c> (Discrete, Unity's default, without a Rigidbody2D). The one place fields map to the core.
         /// </summary>
         public PredictionSettings Settings
         {
@@ -80,6 +81,10 @@ namespace Touchdown
             {
                 PredictionSettings settings = PredictionSettings.Default;
                 settings.Model = m_MotionModel;
+                Rigidbody2D body = Body;
+                settings.CollisionDetection = body != null && body.collisionDetectionMode == CollisionDetectionMode2D.Continuous
+                    ? CollisionDetection.Continuous
+                    : CollisionDetection.Discrete;
                 settings.FixedDeltaTime = Time.fixedDeltaTime;
                 settings.TimeStep = m_TimeStep;
                 settings.MaxSteps = m_MaxSteps;

@@ -10,10 +10,10 @@ namespace Touchdown.Tests
     /// </summary>
     public sealed class LandingPredictorContactTests : PhysicsWorldFixture
     {
-        // Box2D v2.4 runs its narrow phase at the start of a step, on the positions the previous step produced. The prediction's
-        // Step i says "after the i-th Simulate call the body lies within the contact offset", so IsTouching first turns true
-        // during Simulate call i + 1.
-        const int k_TouchLag = 1;
+        // The prediction's Step is the Simulate call during which Box2D registers the contact, in the body's collision
+        // detection mode (how-it-works.md derives it from the collide → solve → TOI order), so IsTouching first turns true
+        // after Simulate call Step itself.
+        const int k_TouchLag = 0;
 
         static IEnumerable<TestCaseData> Scenarios()
         {
@@ -55,9 +55,10 @@ namespace Touchdown.Tests
             predictor.TryPredictLanding(out LandingPrediction prediction);
 
             // Independent: iterate v ← v + h·g, y ← y + h·v until the circle is within the contact offset of the ground top (y = 0).
-            int expected = FirstStepAtOrBelow(height, 0.0, Gravity.y, Step, 0.0, radius + Physics2D.defaultContactOffset);
-            Assert.That(prediction.Step, Is.EqualTo(expected), $"status {prediction.Status}");
-            Assert.That(prediction.Time, Is.InRange((expected - 1) * Step, expected * Step));
+            // The body is Discrete (Unity's default): the collide phase of the next step sees that pose and registers it.
+            int within = FirstStepAtOrBelow(height, 0.0, Gravity.y, Step, 0.0, radius + Physics2D.defaultContactOffset);
+            Assert.That(prediction.Step, Is.EqualTo(within + 1), $"status {prediction.Status}");
+            Assert.That(prediction.Time, Is.EqualTo(within * Step).Within(1e-5f), "the instant of the pose the engine registers");
         }
 
         [Test]

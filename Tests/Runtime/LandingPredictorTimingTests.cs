@@ -51,9 +51,9 @@ namespace Touchdown.Tests
         public void BoxProbe_BoxBodyDropOntoBox_FirstTouchWithinOneStepOfPrediction()
         {
             // Box2D gives every polygon a skin, so two boxes touch when their cores come within the SUM of both skins
-            // (2 × defaultContactOffset), while the predictor inflates by one offset. Our reading of Box2D therefore allows the
-            // first touching Simulate call to be the predicted step + 1 (as for a circle) or, when the body crossed the
-            // outer skin one step earlier, the predicted step itself. Unverified until this runs in Unity.
+            // (2 × defaultContactOffset), while the predictor inflates by one offset. A Discrete body (the default) is
+            // registered by the collide phase after the first pose within that distance: the predicted step itself, or one
+            // step earlier when a pose lay between one and two offsets from the ground.
             BoxCollider2D ground = CreateBox("Ground", new Vector2(0f, -0.5f), new Vector2(20f, 1f));
             LandingPredictor predictor = CreateBody("Body", new Vector2(0f, 2.5f), new Vector2(0.5f, 0f));
             BoxCollider2D body = predictor.gameObject.AddComponent<BoxCollider2D>();
@@ -66,7 +66,7 @@ namespace Touchdown.Tests
             int touched = SimulateUntilTouching(body, ground);
 
             Assert.That(prediction.HasLanded, Is.True, $"status {prediction.Status}");
-            Assert.That(touched, Is.InRange(prediction.Step, prediction.Step + 1), $"predicted step {prediction.Step}, first touching Simulate call {touched}");
+            Assert.That(touched, Is.InRange(prediction.Step - 1, prediction.Step), $"predicted step {prediction.Step}, first touching Simulate call {touched}");
         }
     }
 }
