@@ -45,6 +45,9 @@ namespace Touchdown.Conformance
             s_Continuous = continuous;
             s_Discrete = discrete;
             TestContext.Progress.WriteLine(Report(clock.Elapsed.TotalSeconds));
+            foreach (ModeReport report in new[] { continuous, discrete })
+                foreach (string failure in report.Failures)
+                    TestContext.Progress.WriteLine(report.Mode + " disagreement, " + failure);
         }
 
         static string Report(double seconds) =>
