@@ -79,7 +79,7 @@ namespace Touchdown.Conformance
         /// <summary>One markdown table row.</summary>
         public string Row()
         {
-            string P(double v) => double.IsNaN(v) ? "–" : v.ToString("0.###", CultureInfo.InvariantCulture);
+            string P(double v) => double.IsNaN(v) ? "–" : v.ToString(v < 0.1 ? "0.0000" : "0.###", CultureInfo.InvariantCulture);
             string Pct(int n, int of) => of > 0 ? (100.0 * n / of).ToString("0.00", CultureInfo.InvariantCulture) + " %" : "–";
             return new StringBuilder().Append("| ").Append(Mode).Append(" | ").Append(Scenes).Append(" | ").Append(TruthLandings)
                 .Append(" (").Append(ToiLandings).Append(" TOI) | ").Append(PredictedLandings)

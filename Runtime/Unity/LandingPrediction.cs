@@ -47,8 +47,10 @@ namespace Touchdown
         public float Time => Result.Time;
 
         /// <summary>
-        /// The fixed step i (1-based) whose motion reaches the contact: in the fixed-step model, after the i-th physics step from the
-        /// predicted state the body lies within the contact offset of the surface. 0 when nothing was hit.
+        /// In the fixed-step model, the physics step i (1-based, counted from the predicted state) during which Unity registers the
+        /// contact: <c>OnCollisionEnter2D</c> comes for step i and <c>IsTouching</c> is true after it, in the body's
+        /// <c>collisionDetectionMode</c> (Documentation~/how-it-works.md). In the other models the sample index of the paper's
+        /// formula. 0 when nothing was hit.
         /// </summary>
         public int Step => Result.Step;
 

@@ -21,12 +21,20 @@ namespace Touchdown
         /// <summary>Unit surface normal at the contact, pointing from the surface toward the body.</summary>
         public readonly Vector2 Normal;
 
-        /// <summary>Seconds from the prediction start to the contact: ((i − 1) + fraction)·step, refined in the analytic model.</summary>
+        /// <summary>
+        /// Seconds from the prediction start to the contact: ((i − 1) + fraction)·step, refined in the analytic model. In
+        /// <see cref="MotionModel.FixedStep"/> the instant the engine has the body at <see cref="BodyPosition"/> when it
+        /// registers the contact: where its time-of-impact sweep stops within step i, or (i − 1)·step for a contact found at
+        /// the pose a step ended at (<see cref="CollisionDetection"/>).
+        /// </summary>
         public readonly float Time;
 
         /// <summary>
-        /// 1-based index i of the step whose segment holds the contact. In <see cref="MotionModel.FixedStep"/> this is the physics step:
-        /// after the i-th simulation step from now the body lies within the contact skin of the surface.
+        /// 1-based index i of a step. In <see cref="MotionModel.FixedStep"/> this is the physics step, counted from the prediction,
+        /// during which the engine registers the contact (Unity's <c>OnCollisionEnter2D</c>; <c>IsTouching</c> is true after it),
+        /// in the mode <see cref="PredictionSettings.CollisionDetection"/>: continuous, the step whose sweep reaches the surface,
+        /// or the next one when a step only ended within the contact skin; discrete, the step after the first one that ends
+        /// within the skin (Documentation~/how-it-works.md derives both from Box2D's step order).
         /// In the other models it is the sample index of the paper's formula. 0 when nothing was hit.
         /// </summary>
         public readonly int Step;

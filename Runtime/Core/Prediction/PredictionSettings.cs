@@ -28,7 +28,9 @@ namespace Touchdown
 
         /// <summary>
         /// Contact skin of the fixed-step model (world units, ≥ 0; Unity's <c>Physics2D.defaultContactOffset</c>, 0.01 by default):
-        /// casts are inflated by it so the predicted step is the one in which the body comes within contact distance.
+        /// the distance beyond the shapes at which the engine's contacts begin, the sum of both shapes' skins (Box2D: 0.01 per
+        /// polygon or edge). With it the model places the engine's time-of-impact stop, max(0.005, skin − 0.015)
+        /// (Documentation~/how-it-works.md).
         /// Not applied by the analytic and paper models, which predict the geometric touch.
         /// </summary>
         public float ContactOffset;
