@@ -32,7 +32,7 @@ namespace Touchdown.Cli.Tests
             Assert.That(r.GetProperty("time").GetDouble(), Is.EqualTo(expected.Time).Within(1e-4));
             AssertVector(r, "bodyPosition", expected.X, expected.Y, 1e-3);
             AssertVector(r, "impactVelocity", expected.Vx, expected.Vy, 1e-3);
-            AssertContactPoint(r, f, f.Reach + f.ContactOffset);
+            AssertContactPoint(r, f, f.Reach + expected.Gap);
         }
 
         [TestCaseSource(nameof(AnalyticScenes))]

@@ -9,15 +9,22 @@ namespace Touchdown.Cli.Tests
         {
             public int Step;
             public double Time, X, Y, Vx, Vy;
+            /// <summary>Clearance of the body from the surface when the contact is registered.</summary>
+            public double Gap;
         }
 
         /// <summary>
         /// Box2D v2.4's step as Unity runs it: v ← (v + h·g) / (1 + h·damping), the translation capped at maxSpeed·h (scaling v),
-        /// then x ← x + h·v. Contact in step n: the body enters the contact skin during the straight move from x(n−1) to x(n).
+        /// then x ← x + h·v. The contact is registered as Box2D's step order does with continuous collision (the CLI default):
+        /// in step n when the move x(n−1) → x(n) gets below the time-of-impact target T = max(slop, skin − 3·slop) by more than
+        /// its tolerance slop/4 (slop 0.005; both capped by the skin), the body then at clearance T; otherwise in step n + 1,
+        /// at x(n), when x(n) lies within the skin.
         /// </summary>
         public static Contact FixedStep(Flight f)
         {
             double h = f.FixedDeltaTime, skin = f.ContactOffset;
+            const double slop = 0.005;
+            double target = Math.Min(skin, Math.Max(slop, skin - 3 * slop)), decision = target - Math.Min(slop / 4, target);
             double x = f.X0, y = f.Y0, vx = f.Vx, vy = f.Vy;
             double before = f.Clearance(x, y);
             for (int n = 1; n <= 100000; n++)
@@ -31,11 +38,13 @@ namespace Touchdown.Cli.Tests
                     vy *= f.MaxSpeed / speed;
                 }
                 double nx = x + h * vx, ny = y + h * vy, after = f.Clearance(nx, ny);
-                if (before > skin && after <= skin)
+                if (before > skin && after <= decision)
                 {
-                    double t = (before - skin) / (before - after);
-                    return new Contact { Step = n, Time = (n - 1 + t) * h, X = x + t * (nx - x), Y = y + t * (ny - y), Vx = vx, Vy = vy };
+                    double t = (before - target) / (before - after);
+                    return new Contact { Step = n, Time = (n - 1 + t) * h, X = x + t * (nx - x), Y = y + t * (ny - y), Vx = vx, Vy = vy, Gap = target };
                 }
+                if (before > skin && after <= skin)
+                    return new Contact { Step = n + 1, Time = n * h, X = nx, Y = ny, Vx = vx, Vy = vy, Gap = after };
                 x = nx;
                 y = ny;
                 before = after;

@@ -5,51 +5,6 @@ using System.Text;
 
 namespace Touchdown.Conformance
 {
-    /// <summary>The body shapes the core sweeps, each with its Box2D counterpart (see <see cref="BodyMapping"/>).</summary>
-    public enum BodyKind
-    {
-        /// <summary>A point probe; in Box2D a circle of radius 0.01 (a point with a polygon's skin).</summary>
-        Point,
-        /// <summary>A circle of <see cref="Scene.Radius"/>.</summary>
-        Circle,
-        /// <summary>A vertical capsule of width 2·<see cref="Scene.Radius"/> and height <see cref="Scene.Height"/>.</summary>
-        Capsule,
-        /// <summary>An axis-aligned box of <see cref="Scene.Width"/> × <see cref="Scene.Height"/>.</summary>
-        Box,
-    }
-
-    /// <summary>The static shapes a scene holds.</summary>
-    public enum GroundKind
-    {
-        /// <summary>An open polyline blocking from both sides.</summary>
-        TwoSidedChain,
-        /// <summary>An open polyline blocking from its front only.</summary>
-        OneSidedChain,
-        /// <summary>A rotated box.</summary>
-        Box,
-        /// <summary>A circle.</summary>
-        Circle,
-        /// <summary>A convex polygon of 3 to 8 vertices.</summary>
-        Polygon,
-    }
-
-    /// <summary>One static shape in Box2D's terms: polygon and edge vertices are the cores (skin 0.01 around), a circle its full radius.</summary>
-    public sealed class GroundShape
-    {
-        /// <summary>What it is.</summary>
-        public GroundKind Kind;
-        /// <summary>Chain points (a one-sided chain faces the left of this order), polygon vertices, or a box's centre.</summary>
-        public Vector2[] Points;
-        /// <summary>Box full size.</summary>
-        public Vector2 Size;
-        /// <summary>Box angle (degrees).</summary>
-        public float AngleDegrees;
-        /// <summary>Circle centre.</summary>
-        public Vector2 Center;
-        /// <summary>Circle radius in Box2D.</summary>
-        public float Radius;
-    }
-
     /// <summary>One generated flight: the body, its launch, the step and the static shapes.</summary>
     public sealed class Scene
     {

@@ -59,13 +59,15 @@ namespace Touchdown
                     // The sweep gets within T − tolerance: the TOI phase stops the body where the separation is T, which
                     // lies `tolerance` earlier along the approach (separation lost per unit fraction: −n·d), yet not before
                     // the sweep came within the skin S ≥ T (a grazing approach would otherwise back off without bound).
+                    // The contact point slides back with the body, along the surface.
                     Vector2 d = b - a;
-                    float fraction = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
-                    float entry = hit.Fraction >= 0f ? Math.Min(hit.Fraction, fraction) : 0f;
+                    float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
+                    float entry = hit.Fraction >= 0f ? Math.Min(hit.Fraction, reached) : 0f;
                     float approach = -Vector2.Dot(impact.Normal, d);
-                    if (approach > 0f)
-                        fraction = Math.Max(entry, fraction - tolerance / approach);
-                    hit = new CastHit(impact.Point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
+                    float fraction = approach > 0f ? Math.Max(entry, reached - tolerance / approach) : reached;
+                    Vector2 back = (fraction - reached) * d;
+                    Vector2 point = impact.Point + back - Vector2.Dot(back, impact.Normal) * impact.Normal;
+                    hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
                     hitTime = (float)(ta + fraction * block.Step);
                     return true;
                 }

@@ -11,7 +11,7 @@ namespace Touchdown.Tests
     /// </summary>
     public static class PerStepLoop
     {
-        /// <summary>The registered step (0 for none), the hit that decided it and the casts spent, one segment at a time.</summary>
+        /// <summary>The registered step (0 for none), the contact (for a TOI, the sweep's hit at separation T) and the casts counted, one segment at a time.</summary>
         public static int FirstContact(SegmentTestWorld world, in LaunchState launch, in PredictionSettings settings, out CastHit hit, out int casts)
         {
             var integrator = new FixedStepIntegrator(launch, settings);
@@ -34,7 +34,10 @@ namespace Touchdown.Tests
                 casts++;
                 if (settings.CollisionDetection == CollisionDetection.Continuous
                     && world.Cast(new SweepQuery(from, to, target - tolerance, false), out hit))
+                {
+                    world.Cast(new SweepQuery(from, to, target, false), out hit); // where the TOI phase stops the body
                     return step;
+                }
                 if (step == settings.EffectiveSteps)
                     return 0;
                 casts++;
