@@ -1,0 +1,18 @@
+using NUnit.Framework;
+using Touchdown.Box2D;
+
+namespace Touchdown.Motion.Conformance.Tests
+{
+    /// <summary>Base of every fixture here: fails when Box2D is missing, reports NOT RUN when skipped on purpose.</summary>
+    public abstract class RequiresBox2D
+    {
+        /// <summary>Checks the shim once per fixture.</summary>
+        [OneTimeSetUp]
+        public void RequireBox2D()
+        {
+            if (Box2DLibrary.SkippedOnPurpose && !Box2DLibrary.IsAvailable)
+                Assert.Ignore("NOT RUN: Box2D suites skipped (TOUCHDOWN_BOX2D=off)");
+            Box2DLibrary.Require();
+        }
+    }
+}

@@ -1,0 +1,130 @@
+using System;
+using System.Numerics;
+
+namespace Touchdown
+{
+    /// <summary>
+    /// Predicts a body's contacts past the first: each flight is a <see cref="LandingSolver"/> prediction (used as is), each
+    /// contact is resolved the way Box2D 2.4 resolves it (<see cref="ContactResponse"/>; in the fixed-step model also the
+    /// step in which it happens and the push-out, see <c>BounceSolver.FixedStep.cs</c>), and the next flight starts from the
+    /// velocity and position the body leaves with. Engine-free, allocation-free (contacts go into a caller-owned span),
+    /// never throws. Exact for bodies with frozen rotation; see <c>Documentation~/how-it-works.md</c> for the rules.
+    /// </summary>
+    public static partial class BounceSolver
+    {
+        /// <summary>Speed below which a body that stopped bouncing counts as still rather than sliding (world units per second).</summary>
+        public const float StillSpeed = 1e-3f;
+
+        /// <summary>Predicts the contact sequence of <paramref name="launch"/> into <paramref name="contacts"/>.</summary>
+        /// <typeparam name="TCaster">The caster type; structs are used in place, never boxed.</typeparam>
+        /// <typeparam name="TMaterials">The surface material lookup; structs are used in place, never boxed.</typeparam>
+        /// <param name="launch">The state at the start of the sequence.</param>
+        /// <param name="settings">Model, step and limits of every flight; <see cref="PredictionSettings.MaxTime"/> and <see cref="PredictionSettings.MaxSteps"/> bound the whole sequence.</param>
+        /// <param name="bounce">How many contacts, the bounce threshold and the body's material.</param>
+        /// <param name="caster">Sweeps the probe against the world.</param>
+        /// <param name="materials">The material of each surface, by the caster's surface id.</param>
+        /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
+        /// <returns>Why the sequence stopped, how many contacts were written and the casts spent; never throws.</returns>
+        public static BounceResult Predict<TCaster, TMaterials>(
+            in LaunchState launch, in PredictionSettings settings, in BounceSettings bounce,
+            ref TCaster caster, ref TMaterials materials, Span<BounceContact> contacts)
+            where TCaster : ISegmentCaster
+            where TMaterials : ISurfaceMaterials
+        {
+            if (settings.Validate() != SettingsProblem.None || bounce.Validate() != BounceProblem.None)
+                return new BounceResult(BounceStatus.InvalidSettings, 0, false, 0, 0f);
+
+            bool fixedStep = settings.Model == MotionModel.FixedStep;
+            double step = settings.ActiveStep;
+            int totalSteps = settings.EffectiveSteps;
+            double horizon = totalSteps * step;
+            LaunchState flight = launch;
+            int stepsDone = 0;       // fixed-step: whole physics steps before the current flight
+            double timeDone = 0.0;   // seconds before the current flight
+            int casts = 0;
+            int count = 0;
+
+            while (true)
+            {
+                PredictionSettings leg = settings;
+                if (fixedStep)
+                {
+                    leg.MaxSteps = totalSteps - stepsDone;
+                    leg.MaxTime = PredictionLimits.MaxPredictionTime;
+                }
+                else
+                {
+                    leg.MaxSteps = PredictionLimits.MaxSteps;
+                    leg.MaxTime = (float)(horizon - timeDone);
+                }
+                if (leg.MaxSteps < 1 || !(leg.MaxTime >= PredictionLimits.MinTimeStep))
+                    return new BounceResult(BounceStatus.TimeLimit, count, false, casts, (float)horizon);
+
+                LandingResult touch = LandingSolver.Predict(flight, leg, ref caster);
+                casts += touch.CastCount;
+                if (touch.Status != LandingStatus.Landed)
+                    return new BounceResult(StopStatus(touch.Status, count), count, false, casts,
+                        touch.Status == LandingStatus.NoLanding ? (float)horizon : (float)timeDone);
+
+                if (count == contacts.Length)
+                    return new BounceResult(BounceStatus.BufferFull, count, true, casts, (float)timeDone);
+
+                SurfaceMaterial surface = materials.GetMaterial(touch.SurfaceId);
+                if (!surface.IsValid)
+                    return new BounceResult(BounceStatus.InvalidSettings, count, false, casts, (float)timeDone);
+                SurfaceMaterial.Combine(bounce.BodyMaterial, surface, out float friction, out float restitution);
+
+                BounceContact contact = fixedStep
+                    ? ResolveFixedStep(touch, flight, settings, friction, restitution, bounce.BounceThreshold, stepsDone)
+                    : ResolveAnalytic(touch, settings, friction, restitution, bounce.BounceThreshold, timeDone);
+                contacts[count++] = contact;
+
+                timeDone = fixedStep ? contact.ResolvedStep * step : contact.Contact.Time;
+                stepsDone = contact.ResolvedStep;
+                if (!contact.Bounced)
+                {
+                    BounceStatus rest = contact.VelocityAfter.Length() <= StillSpeed ? BounceStatus.AtRest : BounceStatus.Sliding;
+                    return new BounceResult(rest, count, false, casts, (float)timeDone);
+                }
+                if (count >= bounce.MaxContacts)
+                    return new BounceResult(BounceStatus.MaxContacts, count, false, casts, (float)timeDone);
+
+                flight = new LaunchState(contact.PositionAfter, contact.VelocityAfter, launch.Gravity, launch.GravityScale, launch.LinearDamping);
+            }
+        }
+
+        /// <summary>Maps a flight that did not land to the sequence's status.</summary>
+        static BounceStatus StopStatus(LandingStatus status, int count)
+        {
+            switch (status)
+            {
+                case LandingStatus.NoLanding: return BounceStatus.TimeLimit;
+                case LandingStatus.StartedInside: return BounceStatus.StartedInside;
+                case LandingStatus.Stationary: return count == 0 ? BounceStatus.Stationary : BounceStatus.AtRest;
+                case LandingStatus.InvalidLaunch: return count == 0 ? BounceStatus.InvalidLaunch : BounceStatus.LeftWorld;
+                case LandingStatus.UnsupportedProbe: return BounceStatus.UnsupportedProbe;
+                case LandingStatus.InvalidSettings: return BounceStatus.InvalidSettings;
+                default: return BounceStatus.LeftWorld;
+            }
+        }
+
+        /// <summary>
+        /// Analytic and paper models: the contact is an instant on the true curve. The body leaves the touch point at the
+        /// touch time with the solved velocity; no step structure, no push-out.
+        /// </summary>
+        static BounceContact ResolveAnalytic(in LandingResult touch, in PredictionSettings settings,
+            float friction, float restitution, float threshold, double timeDone)
+        {
+            Vector2 after = ContactResponse.Resolve(touch.ImpactVelocity, touch.Normal, friction, restitution, threshold, out bool bounced);
+            double time = timeDone + touch.Time;
+            int step = (int)Math.Max(1.0, Math.Ceiling(time / settings.TimeStep - 1e-9));
+            LandingResult shifted = Shift(touch, time, step);
+            return new BounceContact(shifted, after, step, touch.BodyPosition, touch.BodyPosition, friction, restitution, bounced, false);
+        }
+
+        /// <summary>The touch with its time and step counted from the start of the sequence.</summary>
+        static LandingResult Shift(in LandingResult touch, double time, int step) =>
+            new LandingResult(touch.Status, touch.Point, touch.BodyPosition, touch.Normal, (float)time, step,
+                touch.ImpactVelocity, touch.SurfaceAngle, touch.Surface, touch.CastCount, touch.SurfaceId);
+    }
+}
