@@ -35,6 +35,9 @@ namespace Touchdown.Motion.Conformance.Tests
         /// <summary>Terrain slope (degrees, counter-clockwise); the terrain box's top passes through the origin.</summary>
         public float SlopeDegrees;
 
+        /// <summary>Terrain velocity (m/s): non-zero makes the terrain a Box2D kinematic body and a <see cref="TerrainMover"/>.</summary>
+        public Vector2 TerrainVelocity;
+
         /// <summary>False runs Box2D with continuous physics off (Unity's Discrete mode).</summary>
         public bool Continuous = true;
 
@@ -51,7 +54,7 @@ namespace Touchdown.Motion.Conformance.Tests
 
         /// <summary>A readable one-liner for failure messages.</summary>
         public override string ToString() =>
-            $"{Body} {(Continuous ? "continuous" : "discrete")} slope {SlopeDegrees}° from ({Position.X:F3}, {Position.Y:F3}) at ({Velocity.X:F3}, {Velocity.Y:F3}), " +
+            $"{Body} {(Continuous ? "continuous" : "discrete")} slope {SlopeDegrees}° terrain moving ({TerrainVelocity.X:F3}, {TerrainVelocity.Y:F3}) from ({Position.X:F3}, {Position.Y:F3}) at ({Velocity.X:F3}, {Velocity.Y:F3}), " +
             $"body μ {BodyFriction:F3} e {BodyBounciness:F3}, terrain μ {TerrainFriction:F3} e {TerrainBounciness:F3}";
 
         void TerrainBox(out Vector2 center, out Vector2 half, out float radians)
@@ -77,7 +80,10 @@ namespace Touchdown.Motion.Conformance.Tests
             world.SetContinuous(Continuous);
             world.SetAllowSleeping(false);
             TerrainBox(out Vector2 center, out Vector2 half, out float radians);
-            B2Body ground = world.CreateBody(B2BodyType.Static, center, radians);
+            bool moving = TerrainVelocity != Vector2.Zero;
+            B2Body ground = world.CreateBody(moving ? B2BodyType.Kinematic : B2BodyType.Static, center, radians);
+            if (moving)
+                ground.SetVelocity(TerrainVelocity);
             var box = B2ShapeDef.Box(half);
             box.Friction = TerrainFriction;
             box.Restitution = TerrainBounciness;
@@ -133,7 +139,6 @@ namespace Touchdown.Motion.Conformance.Tests
         public BounceResult Predict(Span<BounceContact> contacts, int maxContacts, float maxTime)
         {
             ReferenceWorld world = BuildReference(out int terrainId);
-            var caster = new ReferenceCaster(world, Probe);
             var byId = new SurfaceMaterial[terrainId + 1];
             byId[terrainId] = new SurfaceMaterial(TerrainFriction, TerrainBounciness);
             var materials = new SurfaceMaterialTable(byId, SurfaceMaterial.Default);
@@ -147,7 +152,15 @@ namespace Touchdown.Motion.Conformance.Tests
             bounce.MaxContacts = maxContacts;
             bounce.BodyMaterial = new SurfaceMaterial(BodyFriction, BodyBounciness);
             var launch = new LaunchState(Position, Velocity, Gravity);
-            return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, contacts);
+            if (TerrainVelocity == Vector2.Zero)
+            {
+                var still = new ReferenceCaster(world, Probe);
+                return BounceSolver.Predict(launch, settings, bounce, ref still, ref materials, contacts);
+            }
+            var mover = new TerrainMover(world, TerrainVelocity);
+            var caster = new MovingTerrainCaster<ReferenceCaster>(new ReferenceCaster(new ReferenceWorld(), Probe), Probe, new[] { mover });
+            var motion = caster;
+            return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts);
         }
     }
 }

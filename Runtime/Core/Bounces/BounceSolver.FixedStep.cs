@@ -24,7 +24,8 @@ namespace Touchdown
         /// <summary>
         /// Separation (world units, negative = inside the contact skin) at which <c>b2TimeOfImpact</c> stops: its target
         /// distance max(slop, R − 3·slop) for the two shapes' total radius R is R − 3·slop for any R ≥ 4·slop (every body
-        /// against polygon or edge ground), so 3·slop inside the skin. Its tolerance is slop / 4.
+        /// against polygon or edge ground), so 3·slop inside the skin. Its tolerance is slop / 4: a step that ends less than
+        /// target − tolerance deep is reported as touching at its end (τ = 1), which <c>SolveTOI</c> skips.
         /// </summary>
         internal const float k_ToiSeparation = -3f * k_LinearSlop;
         internal const float k_ToiTolerance = 0.25f * k_LinearSlop;
@@ -34,8 +35,9 @@ namespace Touchdown
         /// from x_{n−1} to x_n with velocity vₙ (gravity of step n already in it); the touch is where that segment enters the
         /// contact skin (separation s = 0), so x_n lies at separation s_n = (n·h − t_touch)·(vₙ·n̂) ≤ 0.
         /// <list type="bullet">
-        /// <item><description><b>Time of impact</b> (continuous collision, and s_n below the TOI target plus tolerance):
-        /// <c>SolveTOI</c> moves the body back to the pose where s = −3·slop (time t_toi), pushes it out with the TOI position
+        /// <item><description><b>Time of impact</b> (continuous collision, and s_n deeper than the TOI target by more than its
+        /// tolerance): <c>SolveTOI</c> moves the body back to the pose <c>b2TimeOfImpact</c> finds, s ≈ −3·slop (time t_toi,
+        /// see <see cref="ToiDelay"/>), pushes it out with the TOI position
         /// solver (up to 20 iterations of Δ = 0.75·(s + slop), stopping once s ≥ −1.5·slop), solves the contact velocity
         /// from vₙ, and integrates the rest of the step, (n·h − t_toi)·v', with the translation cap. Resolved in step n.</description></item>
         /// <item><description><b>Otherwise</b> (discrete collision, or a touch too shallow for the TOI phase): nothing happens in
@@ -47,13 +49,13 @@ namespace Touchdown
         /// at the touch: exact on flat surfaces, an approximation where the surface curves within a step.
         /// </summary>
         static BounceContact ResolveFixedStep(in LandingResult touch, in LaunchState flight, in PredictionSettings settings,
-            float friction, float restitution, float threshold, int stepsDone)
+            in ContactRules rules, int stepsDone)
         {
             float h = settings.FixedDeltaTime;
             float maxTranslation = h * settings.MaxTranslationSpeed;
             Vector2 n = touch.Normal;
             Vector2 v = touch.ImpactVelocity;
-            float vn = Vector2.Dot(v, n);
+            float vn = Vector2.Dot(v - rules.SurfaceVelocity, n); // separations change at the speed relative to the surface
             float tail = Math.Max(0f, (float)(touch.Step * (double)h - touch.Time)); // touch → end of the touching step
             Vector2 stepEnd = touch.BodyPosition + tail * v;
             float endSeparation = tail * vn;
@@ -61,17 +63,17 @@ namespace Touchdown
             LandingResult shifted = Shift(touch, touchTime, stepsDone + touch.Step);
 
             bool timeOfImpact = settings.CollisionDetection == CollisionDetection.Continuous && vn < 0f
-                && endSeparation < k_ToiSeparation + k_ToiTolerance;
+                && endSeparation < k_ToiSeparation - k_ToiTolerance;
             if (timeOfImpact)
             {
-                float toTarget = Math.Min(tail, k_ToiSeparation / vn);
+                float toTarget = ToiDelay(tail, h, vn);
                 Vector2 pose = touch.BodyPosition + toTarget * v;
-                pose = PushOut(pose, n, k_ToiSeparation, k_ToiBaumgarte, k_ToiPositionIterations, -1.5f * k_LinearSlop);
-                Vector2 after = ContactResponse.Resolve(v, n, friction, restitution, threshold, out bool bounced);
+                pose = PushOut(pose, n, toTarget * vn, k_ToiBaumgarte, k_ToiPositionIterations, -1.5f * k_LinearSlop);
+                Vector2 after = rules.Resolve(v, n, out bool bounced);
                 float remainder = tail - toTarget;
                 after = CapTranslation(after, remainder, maxTranslation);
                 return new BounceContact(shifted, after, stepsDone + touch.Step, pose, pose + remainder * after,
-                    friction, restitution, bounced, true);
+                    rules.Friction, rules.Restitution, bounced, true);
             }
 
             // Step n+1: the engine's own velocity update (gravity, damping, controller extras), then the contact solve.
@@ -79,13 +81,29 @@ namespace Touchdown
                 new LaunchState(stepEnd, v, flight.Gravity, flight.GravityScale, flight.LinearDamping), settings);
             var none = new NoExtraAcceleration();
             next.Step(ref none);
-            Vector2 solved = ContactResponse.Resolve(next.Velocity, n, friction, restitution, threshold, out bool rebounded);
+            Vector2 solved = rules.Resolve(next.Velocity, n, out bool rebounded);
             solved = CapTranslation(solved, h, maxTranslation);
             Vector2 moved = stepEnd + h * solved;
-            float separation = endSeparation + h * Vector2.Dot(solved, n);
+            float separation = endSeparation + h * Vector2.Dot(solved - rules.SurfaceVelocity, n);
             moved = PushOut(moved, n, separation, k_Baumgarte, k_PositionIterations, -3f * k_LinearSlop);
             return new BounceContact(shifted, solved, stepsDone + touch.Step + 1, stepEnd, moved,
-                friction, restitution, rebounded, false);
+                rules.Friction, rules.Restitution, rebounded, false);
+        }
+
+        /// <summary>
+        /// Seconds from the touch to the pose <c>b2TimeOfImpact</c> reports. Over the step (parameter τ ∈ [0, 1], touch at
+        /// τ₀ = 1 − tail/h) the separation s(τ) = (τ − τ₀)·h·vₙ is linear. The root finder alternates bisection and secant
+        /// steps and accepts the first iterate within the tolerance of the target: τ = ½ if s(½) is that close, otherwise the
+        /// secant's exact root of the linear function. (A step ending within the tolerance of the target gives τ = 1, which
+        /// <c>SolveTOI</c> ignores: the caller only comes here when the step ends deeper.)
+        /// </summary>
+        static float ToiDelay(float tail, float h, float vn)
+        {
+            float start = 1f - tail / h;
+            float half = (0.5f - start) * h * vn;
+            if (start < 0.5f && Math.Abs(half - k_ToiSeparation) < k_ToiTolerance)
+                return (0.5f - start) * h;
+            return Math.Min(tail, k_ToiSeparation / vn);
         }
 
         /// <summary>

@@ -15,7 +15,7 @@ namespace Touchdown
         /// <summary>Speed below which a body that stopped bouncing counts as still rather than sliding (world units per second).</summary>
         public const float StillSpeed = 1e-3f;
 
-        /// <summary>Predicts the contact sequence of <paramref name="launch"/> into <paramref name="contacts"/>.</summary>
+        /// <summary>Predicts the contact sequence of <paramref name="launch"/> into <paramref name="contacts"/> against a static world.</summary>
         /// <typeparam name="TCaster">The caster type; structs are used in place, never boxed.</typeparam>
         /// <typeparam name="TMaterials">The surface material lookup; structs are used in place, never boxed.</typeparam>
         /// <param name="launch">The state at the start of the sequence.</param>
@@ -30,6 +30,32 @@ namespace Touchdown
             ref TCaster caster, ref TMaterials materials, Span<BounceContact> contacts)
             where TCaster : ISegmentCaster
             where TMaterials : ISurfaceMaterials
+        {
+            var still = new StaticSurfaces();
+            return Predict(launch, settings, bounce, ref caster, ref materials, ref still, contacts);
+        }
+
+        /// <summary>
+        /// Predicts the contact sequence on terrain that may move: each contact is solved on the body's velocity relative to
+        /// the surface (a Box2D kinematic body has infinite mass), and the surface's velocity is added back.
+        /// </summary>
+        /// <typeparam name="TCaster">The caster type; structs are used in place, never boxed.</typeparam>
+        /// <typeparam name="TMaterials">The surface material lookup; structs are used in place, never boxed.</typeparam>
+        /// <typeparam name="TMotion">The surface velocity lookup (for example a copy of a <see cref="MovingTerrainCaster{TStatic}"/>).</typeparam>
+        /// <param name="launch">The state at the start of the sequence.</param>
+        /// <param name="settings">Model, step and limits of every flight; they bound the whole sequence.</param>
+        /// <param name="bounce">How many contacts, the bounce threshold and the body's material.</param>
+        /// <param name="caster">Sweeps the probe against the world (queries carry times from the start of the sequence).</param>
+        /// <param name="materials">The material of each surface, by the caster's surface id.</param>
+        /// <param name="motion">The velocity of each surface at a contact.</param>
+        /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
+        /// <returns>Why the sequence stopped, how many contacts were written and the casts spent; never throws.</returns>
+        public static BounceResult Predict<TCaster, TMaterials, TMotion>(
+            in LaunchState launch, in PredictionSettings settings, in BounceSettings bounce,
+            ref TCaster caster, ref TMaterials materials, ref TMotion motion, Span<BounceContact> contacts)
+            where TCaster : ISegmentCaster
+            where TMaterials : ISurfaceMaterials
+            where TMotion : ISurfaceMotion
         {
             if (settings.Validate() != SettingsProblem.None || bounce.Validate() != BounceProblem.None)
                 return new BounceResult(BounceStatus.InvalidSettings, 0, false, 0, 0f);
@@ -60,7 +86,9 @@ namespace Touchdown
                 if (leg.MaxSteps < 1 || !(leg.MaxTime >= PredictionLimits.MinTimeStep))
                     return new BounceResult(BounceStatus.TimeLimit, count, false, casts, (float)horizon);
 
-                LandingResult touch = LandingSolver.Predict(flight, leg, ref caster);
+                var shifted = new TimeShiftedCaster<TCaster>(caster, (float)timeDone);
+                LandingResult touch = LandingSolver.Predict(flight, leg, ref shifted);
+                caster = shifted.Inner;
                 casts += touch.CastCount;
                 if (touch.Status != LandingStatus.Landed)
                     return new BounceResult(StopStatus(touch.Status, count), count, false, casts,
@@ -74,16 +102,20 @@ namespace Touchdown
                     return new BounceResult(BounceStatus.InvalidSettings, count, false, casts, (float)timeDone);
                 SurfaceMaterial.Combine(bounce.BodyMaterial, surface, out float friction, out float restitution);
 
+                Vector2 surfaceVelocity = motion.GetSurfaceVelocity(touch.SurfaceId, touch.Point, (float)(timeDone + touch.Time));
+                if (!FiniteMath.IsFinite(surfaceVelocity))
+                    return new BounceResult(BounceStatus.InvalidSettings, count, false, casts, (float)timeDone);
+                var rules = new ContactRules(friction, restitution, bounce.BounceThreshold, surfaceVelocity);
                 BounceContact contact = fixedStep
-                    ? ResolveFixedStep(touch, flight, settings, friction, restitution, bounce.BounceThreshold, stepsDone)
-                    : ResolveAnalytic(touch, settings, friction, restitution, bounce.BounceThreshold, timeDone);
+                    ? ResolveFixedStep(touch, flight, settings, rules, stepsDone)
+                    : ResolveAnalytic(touch, settings, rules, timeDone);
                 contacts[count++] = contact;
 
                 timeDone = fixedStep ? contact.ResolvedStep * step : contact.Contact.Time;
                 stepsDone = contact.ResolvedStep;
                 if (!contact.Bounced)
                 {
-                    BounceStatus rest = contact.VelocityAfter.Length() <= StillSpeed ? BounceStatus.AtRest : BounceStatus.Sliding;
+                    BounceStatus rest = (contact.VelocityAfter - surfaceVelocity).Length() <= StillSpeed ? BounceStatus.AtRest : BounceStatus.Sliding;
                     return new BounceResult(rest, count, false, casts, (float)timeDone);
                 }
                 if (count >= bounce.MaxContacts)
@@ -112,14 +144,13 @@ namespace Touchdown
         /// Analytic and paper models: the contact is an instant on the true curve. The body leaves the touch point at the
         /// touch time with the solved velocity; no step structure, no push-out.
         /// </summary>
-        static BounceContact ResolveAnalytic(in LandingResult touch, in PredictionSettings settings,
-            float friction, float restitution, float threshold, double timeDone)
+        static BounceContact ResolveAnalytic(in LandingResult touch, in PredictionSettings settings, in ContactRules rules, double timeDone)
         {
-            Vector2 after = ContactResponse.Resolve(touch.ImpactVelocity, touch.Normal, friction, restitution, threshold, out bool bounced);
+            Vector2 after = rules.Resolve(touch.ImpactVelocity, touch.Normal, out bool bounced);
             double time = timeDone + touch.Time;
             int step = (int)Math.Max(1.0, Math.Ceiling(time / settings.TimeStep - 1e-9));
             LandingResult shifted = Shift(touch, time, step);
-            return new BounceContact(shifted, after, step, touch.BodyPosition, touch.BodyPosition, friction, restitution, bounced, false);
+            return new BounceContact(shifted, after, step, touch.BodyPosition, touch.BodyPosition, rules.Friction, rules.Restitution, bounced, false);
         }
 
         /// <summary>The touch with its time and step counted from the start of the sequence.</summary>

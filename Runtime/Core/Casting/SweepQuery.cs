@@ -32,6 +32,16 @@ namespace Touchdown
         /// <summary>True for a conservative sweep (see the type's remarks).</summary>
         public readonly bool Conservative;
 
+        /// <summary>
+        /// Seconds from the prediction start at which the probe is at <see cref="Start"/> (time runs linearly along the
+        /// segment to <see cref="EndTime"/>). Casters of static worlds ignore it; casters of moving terrain cast in each
+        /// mover's frame with it. 0 when the query was built without times.
+        /// </summary>
+        public readonly float StartTime;
+
+        /// <summary>Seconds from the prediction start at which the probe is at <see cref="End"/>; see <see cref="StartTime"/>.</summary>
+        public readonly float EndTime;
+
         /// <summary>Creates a sweep.</summary>
         /// <param name="start">Probe centre at the start (world units).</param>
         /// <param name="end">Probe centre at the end (world units).</param>
@@ -43,6 +53,25 @@ namespace Touchdown
             End = end;
             Inflation = inflation;
             Conservative = conservative;
+            StartTime = 0f;
+            EndTime = 0f;
+        }
+
+        /// <summary>Creates a sweep that also says when the probe travels it (for casters of moving terrain).</summary>
+        /// <param name="start">Probe centre at the start (world units).</param>
+        /// <param name="end">Probe centre at the end (world units).</param>
+        /// <param name="inflation">Extra radius around the probe (world units, ≥ 0).</param>
+        /// <param name="conservative">True for a conservative "could anything be touched" sweep.</param>
+        /// <param name="startTime">Seconds from the prediction start at <paramref name="start"/>.</param>
+        /// <param name="endTime">Seconds from the prediction start at <paramref name="end"/>.</param>
+        public SweepQuery(Vector2 start, Vector2 end, float inflation, bool conservative, float startTime, float endTime)
+        {
+            Start = start;
+            End = end;
+            Inflation = inflation;
+            Conservative = conservative;
+            StartTime = startTime;
+            EndTime = endTime;
         }
 
         /// <summary>End − Start.</summary>

@@ -71,7 +71,8 @@ namespace Touchdown
                     ? CurveBound(block.Curve.MaxAcceleration, (hi - lo) * block.Step)
                     : MaxDeviation(block.Positions, lo, hi));
                 block.Casts++;
-                if (!caster.Cast(new SweepQuery(block.Positions[lo], block.Positions[hi], inflation, true), out CastHit reach))
+                if (!caster.Cast(new SweepQuery(block.Positions[lo], block.Positions[hi], inflation, true,
+                    (float)(block.StartTime + lo * block.Step), (float)(block.StartTime + hi * block.Step)), out CastHit reach))
                 {
                     segment = -1;
                     hit = default;
@@ -153,7 +154,7 @@ namespace Touchdown
             if (sagitta > block.Tolerance && canDescend)
             {
                 block.Casts++;
-                if (!caster.Cast(new SweepQuery(pa, pb, Widen(sagitta), true), out hit))
+                if (!caster.Cast(new SweepQuery(pa, pb, Widen(sagitta), true, (float)ta, (float)tb), out hit))
                 {
                     hitTime = 0f;
                     return false;
@@ -188,7 +189,7 @@ namespace Touchdown
             where TCaster : ISegmentCaster
         {
             block.Casts++;
-            if (!caster.Cast(new SweepQuery(pa, pb, block.Skin, false), out hit))
+            if (!caster.Cast(new SweepQuery(pa, pb, block.Skin, false, (float)ta, (float)tb), out hit))
             {
                 hitTime = 0f;
                 return false;

@@ -87,9 +87,9 @@ namespace Touchdown.Tests
                 float solved = c.Contact.ImpactVelocity.Y - (c.TimeOfImpact ? 0f : h * k_G);
                 Assert.That(c.VelocityAfter.Y, Is.EqualTo(-e * solved).Within(1e-4f), $"contact {k + 1}");
                 Assert.That(c.ResolvedStep, Is.EqualTo(c.Contact.Step + (c.TimeOfImpact ? 0 : 1)));
-                // Box2D's TOI phase catches a touch only when the step ends more than 3·slop − slop/4 inside the skin.
+                // Box2D's TOI phase catches a touch only when the step ends more than 3·slop + slop/4 inside the skin.
                 float depth = (float)(c.Contact.Step * (double)h - c.Contact.Time) * -c.Contact.ImpactVelocity.Y;
-                bool expectToi = detection == CollisionDetection.Continuous && depth > 0.015f - 0.00125f;
+                bool expectToi = detection == CollisionDetection.Continuous && depth > 0.015f + 0.00125f;
                 Assert.That(c.TimeOfImpact, Is.EqualTo(expectToi), $"contact {k + 1} depth {depth}");
             }
             Assert.That(contacts[0].Contact.Time, Is.EqualTo(Math.Sqrt(2.0 * 4.0 / k_G)).Within(h), "first touch near the free-fall time");
