@@ -57,5 +57,16 @@ namespace Touchdown
             body.drag = damping;
 #endif
         }
+
+        /// <summary>Approach speed above which contacts bounce (world units per second; Unity's default 1).</summary>
+        /// <returns>Physics2D.bounceThreshold (Unity ≥ 6000.0.11) or Physics2D.velocityThreshold.</returns>
+        internal static float BounceThreshold()
+        {
+#if TOUCHDOWN_LINEAR_VELOCITY
+            return Physics2D.bounceThreshold;
+#else
+            return Physics2D.velocityThreshold;
+#endif
+        }
     }
 }

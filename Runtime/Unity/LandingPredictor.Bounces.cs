@@ -1,0 +1,74 @@
+using System;
+using UnityEngine;
+using NVector2 = System.Numerics.Vector2;
+
+namespace Touchdown
+{
+    // The contact sequence: the first contact and the bounces after it, from the body's and the surfaces' PhysicsMaterial2D.
+    public sealed partial class LandingPredictor
+    {
+        /// <summary>
+        /// Predicts the body's contacts from its physics state now, past the first (<see cref="BounceSolver"/>): each with the fields
+        /// of a landing prediction (positions of the centre of mass), how the engine resolves it and the velocity the body leaves
+        /// with. Materials are read from the colliders hit (their <c>sharedMaterial</c>, else their Rigidbody2D's) and from this
+        /// body (its first enabled non-trigger collider's material, else <see cref="Rigidbody2D"/>'s <c>sharedMaterial</c>); the bounce
+        /// threshold is <c>Physics2D.bounceThreshold</c>. Changes neither <see cref="LastPrediction"/> nor the events; allocates
+        /// nothing and never throws. <see cref="GetContactCollider"/> maps a contact back to its collider until the next prediction.
+        /// </summary>
+        /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
+        /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>]; out of range gives <see cref="BounceStatus.InvalidSettings"/>.</param>
+        /// <returns>Why the sequence stopped and how many contacts were written; without a Rigidbody2D, <see cref="BounceStatus.InvalidLaunch"/>.</returns>
+        public BounceResult PredictBounces(Span<BounceContact> contacts, int maxContacts)
+        {
+            Rigidbody2D body = Body;
+            BounceSettings bounce = BounceSettings.Default;
+            bounce.MaxContacts = maxContacts;
+            bounce.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
+            bounce.BodyMaterial = BodyMaterial(body);
+            PredictionSettings settings = Settings;
+            var materials = new ColliderMaterials(m_Context);
+            if (body == null)
+            {
+                var nan = new NVector2(float.NaN, float.NaN);
+                var none = new PhysicsShapeCaster(null, ProbeShape2D.Ray(Vector2.zero));
+                return BounceSolver.Predict(new LaunchState(nan, nan, nan), settings, bounce, ref none, ref materials, contacts);
+            }
+
+            Vector2 centre = body.worldCenterOfMass;
+            Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
+            LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
+            m_Context.Begin(PhysicsScene(), m_GroundLayers, m_IncludeTriggers, m_OneWayPlatforms, body, transform, gameObject.layer);
+            if (m_CastShape == CastShape.AttachedColliders)
+            {
+                var caster = new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre));
+                return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, contacts);
+            }
+            var shape = new PhysicsShapeCaster(m_Context, PrimitiveShape(centre - body.position, body.rotation));
+            return BounceSolver.Predict(launch, settings, bounce, ref shape, ref materials, contacts);
+        }
+
+        /// <summary>The collider a contact of the latest <see cref="PredictBounces"/> touched; null once later predictions have replaced it.</summary>
+        /// <param name="contact">A contact written by the latest <see cref="PredictBounces"/>.</param>
+        /// <returns>The Collider2D, or null.</returns>
+        public Collider2D GetContactCollider(in BounceContact contact) => m_Context.FindCollider(contact.Contact.SurfaceId);
+
+        // The body's own material as Unity's physics uses it: its (first) collider's, else the Rigidbody2D's.
+        SurfaceMaterial BodyMaterial(Rigidbody2D body)
+        {
+            if (body == null)
+                return SurfaceMaterial.Default;
+            if (body.attachedColliderCount > 0 && body.attachedColliderCount <= MaxAttachedColliders)
+            {
+                int total = body.GetAttachedColliders(m_Colliders);
+                for (int i = 0; i < total && i < MaxAttachedColliders; i++)
+                {
+                    Collider2D collider = m_Colliders[i];
+                    if (collider != null && collider.enabled && !collider.isTrigger && collider.sharedMaterial != null)
+                        return ColliderMaterials.Of(collider);
+                }
+            }
+            PhysicsMaterial2D material = body.sharedMaterial;
+            return material == null ? SurfaceMaterial.Default : new SurfaceMaterial(material.friction, material.bounciness);
+        }
+    }
+}
