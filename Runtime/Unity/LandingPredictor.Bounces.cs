@@ -10,7 +10,8 @@ namespace Touchdown
         /// <summary>
         /// Predicts the body's contacts from its physics state now, past the first (<see cref="BounceSolver"/>): each with the fields
         /// of a landing prediction (positions of the centre of mass), how the engine resolves it and the velocity the body leaves
-        /// with. Materials are read from the colliders hit (their <c>sharedMaterial</c>, else their Rigidbody2D's) and from this
+        /// with. Moving platforms are followed as in <see cref="TryPredictLanding(out LandingPrediction)"/> and contacts on them are
+        /// solved on the velocity relative to the platform. Materials are read from the colliders hit (their <c>sharedMaterial</c>, else their Rigidbody2D's) and from this
         /// body (its first enabled non-trigger collider's material, else <see cref="Rigidbody2D"/>'s <c>sharedMaterial</c>); the bounce
         /// threshold is <c>Physics2D.bounceThreshold</c>. Changes neither <see cref="LastPrediction"/> nor the events; allocates
         /// nothing and never throws. <see cref="GetContactCollider"/> maps a contact back to its collider until the next prediction.
@@ -40,11 +41,13 @@ namespace Touchdown
             m_Context.Begin(PhysicsScene(), m_GroundLayers, m_IncludeTriggers, m_OneWayPlatforms, body, transform, gameObject.layer);
             if (m_CastShape == CastShape.AttachedColliders)
             {
-                var caster = new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre));
-                return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, contacts);
+                var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre)), m_Context);
+                var motion = caster;
+                return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts);
             }
-            var shape = new PhysicsShapeCaster(m_Context, PrimitiveShape(centre - body.position, body.rotation));
-            return BounceSolver.Predict(launch, settings, bounce, ref shape, ref materials, contacts);
+            var shape = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centre - body.position, body.rotation)), m_Context);
+            var shapeMotion = shape;
+            return BounceSolver.Predict(launch, settings, bounce, ref shape, ref materials, ref shapeMotion, contacts);
         }
 
         /// <summary>The collider a contact of the latest <see cref="PredictBounces"/> touched; null once later predictions have replaced it.</summary>

@@ -189,12 +189,12 @@ namespace Touchdown
             int count;
             if (m_CastShape == CastShape.AttachedColliders)
             {
-                var caster = new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre));
+                var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre)), m_Context);
                 result = LandingSolver.Predict(launch, settings, ref caster, path, out count, out _);
             }
             else
             {
-                var caster = new PhysicsShapeCaster(m_Context, PrimitiveShape(centerOfMassOffset, rotation));
+                var caster = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centerOfMassOffset, rotation)), m_Context);
                 result = LandingSolver.Predict(launch, settings, ref caster, path, out count, out _);
             }
             arcCount = CopyArc(path, count, arc, centerOfMassOffset);

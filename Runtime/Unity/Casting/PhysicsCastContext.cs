@@ -15,7 +15,7 @@ namespace Touchdown
     /// surfaces the probe starts inside but is leaving; a conservative sweep reports any other hit. The fraction is
     /// <c>hit.distance / segment length</c>; the body position at contact comes from <c>hit.centroid</c>.
     /// </remarks>
-    public sealed class PhysicsCastContext
+    public sealed partial class PhysicsCastContext
     {
         /// <summary>Default size of the hit buffer: the most colliders one query can report.</summary>
         public const int DefaultHitCapacity = 16;
@@ -102,6 +102,7 @@ namespace Touchdown
             m_BodyLayer = bodyLayer;
             m_LoggedHits = 0;
             m_SeesStartOverlaps = Physics2D.queriesStartInColliders; // read, never written
+            ResetMotion();
 
         }
 
@@ -149,7 +150,7 @@ namespace Touchdown
             {
                 RaycastHit2D candidate = m_Hits[i];
                 Collider2D collider = candidate.collider;
-                if (collider == null || IsOwn(collider) || (!m_Filter.useTriggers && collider.isTrigger))
+                if (collider == null || IsOwn(collider) || (!m_Filter.useTriggers && collider.isTrigger) || RejectedByMotion(collider))
                     continue;
                 float distance = candidate.distance;
                 Vector2 normal = candidate.normal;
