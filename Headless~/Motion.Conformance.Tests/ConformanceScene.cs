@@ -38,6 +38,12 @@ namespace Touchdown.Motion.Conformance.Tests
         /// <summary>Terrain velocity (m/s): non-zero makes the terrain a Box2D kinematic body and a <see cref="TerrainMover"/>.</summary>
         public Vector2 TerrainVelocity;
 
+        /// <summary>Terrain angular velocity (degrees per second) about the terrain box's centre; needs a circle body (see <see cref="MovingTerrainCaster{TStatic}"/>).</summary>
+        public float TerrainAngularVelocity;
+
+        /// <summary>Half extents of the terrain box (m); its top face passes through the origin.</summary>
+        public Vector2 TerrainHalfSize = new Vector2(200f, 5f);
+
         /// <summary>False runs Box2D with continuous physics off (Unity's Discrete mode).</summary>
         public bool Continuous = true;
 
@@ -54,13 +60,13 @@ namespace Touchdown.Motion.Conformance.Tests
 
         /// <summary>A readable one-liner for failure messages.</summary>
         public override string ToString() =>
-            $"{Body} {(Continuous ? "continuous" : "discrete")} slope {SlopeDegrees}° terrain moving ({TerrainVelocity.X:F3}, {TerrainVelocity.Y:F3}) from ({Position.X:F3}, {Position.Y:F3}) at ({Velocity.X:F3}, {Velocity.Y:F3}), " +
+            $"{Body} {(Continuous ? "continuous" : "discrete")} slope {SlopeDegrees}° terrain moving ({TerrainVelocity.X:F3}, {TerrainVelocity.Y:F3}) turning {TerrainAngularVelocity}°/s, half size ({TerrainHalfSize.X}, {TerrainHalfSize.Y}), from ({Position.X:F3}, {Position.Y:F3}) at ({Velocity.X:F3}, {Velocity.Y:F3}), " +
             $"body μ {BodyFriction:F3} e {BodyBounciness:F3}, terrain μ {TerrainFriction:F3} e {TerrainBounciness:F3}";
 
         void TerrainBox(out Vector2 center, out Vector2 half, out float radians)
         {
             radians = SlopeDegrees * (float)(Math.PI / 180.0);
-            half = new Vector2(200f, 5f);
+            half = TerrainHalfSize;
             center = new Vector2(MathF.Sin(radians), -MathF.Cos(radians)) * half.Y; // top face through the origin
         }
 
@@ -80,10 +86,10 @@ namespace Touchdown.Motion.Conformance.Tests
             world.SetContinuous(Continuous);
             world.SetAllowSleeping(false);
             TerrainBox(out Vector2 center, out Vector2 half, out float radians);
-            bool moving = TerrainVelocity != Vector2.Zero;
+            bool moving = TerrainVelocity != Vector2.Zero || TerrainAngularVelocity != 0f;
             B2Body ground = world.CreateBody(moving ? B2BodyType.Kinematic : B2BodyType.Static, center, radians);
             if (moving)
-                ground.SetVelocity(TerrainVelocity);
+                ground.SetVelocity(TerrainVelocity, TerrainAngularVelocity * (float)(Math.PI / 180.0));
             var box = B2ShapeDef.Box(half);
             box.Friction = TerrainFriction;
             box.Restitution = TerrainBounciness;
@@ -152,12 +158,13 @@ namespace Touchdown.Motion.Conformance.Tests
             bounce.MaxContacts = maxContacts;
             bounce.BodyMaterial = new SurfaceMaterial(BodyFriction, BodyBounciness);
             var launch = new LaunchState(Position, Velocity, Gravity);
-            if (TerrainVelocity == Vector2.Zero)
+            if (TerrainVelocity == Vector2.Zero && TerrainAngularVelocity == 0f)
             {
                 var still = new ReferenceCaster(world, Probe);
                 return BounceSolver.Predict(launch, settings, bounce, ref still, ref materials, contacts);
             }
-            var mover = new TerrainMover(world, TerrainVelocity);
+            TerrainBox(out Vector2 pivot, out _, out _); // a Box2D kinematic body turns about its origin
+            var mover = new TerrainMover(world, TerrainVelocity, TerrainAngularVelocity, pivot);
             var caster = new MovingTerrainCaster<ReferenceCaster>(new ReferenceCaster(new ReferenceWorld(), Probe), Probe, new[] { mover });
             var motion = caster;
             return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts);

@@ -49,6 +49,41 @@ namespace Touchdown.Motion.Conformance.Tests
 
         static float Range(Random random, float min, float max) => min + (float)random.NextDouble() * (max - min);
 
+        static IEnumerable<TestCaseData> TurningScenes()
+        {
+            const int seed = 1719;
+            foreach (bool continuous in new[] { true, false })
+            foreach (float turn in new[] { 10f, -15f })
+            {
+                var random = new Random(seed + (continuous ? 10 : 0) + (int)turn);
+                for (int i = 0; i < 3; i++)
+                {
+                    var scene = new ConformanceScene
+                    {
+                        Body = BodyKind.Circle,
+                        Continuous = continuous,
+                        TerrainAngularVelocity = turn,
+                        TerrainHalfSize = new Vector2(3f, 0.25f),
+                        Position = new Vector2(Range(random, -0.8f, 0.8f), Range(random, 2f, 5f)),
+                        Velocity = new Vector2(Range(random, -0.5f, 0.5f), Range(random, -2f, 2f)),
+                        BodyFriction = Range(random, 0f, 0.8f),
+                        BodyBounciness = Range(random, 0.3f, 0.6f),
+                        TerrainFriction = Range(random, 0.1f, 0.8f),
+                    };
+                    yield return new TestCaseData(scene).SetName(
+                        $"Turning_Circle_{(continuous ? "Continuous" : "Discrete")}_W{turn}_{i}_seed{seed}");
+                }
+            }
+        }
+
+        /// <summary>
+        /// A plank turning about its centre (Box2D kinematic angular velocity), circles only: the landing (contact 1) agrees as on
+        /// static ground. Later contacts are not claimed: bounces off a turning surface are a documented approximation.
+        /// </summary>
+        [TestCaseSource(nameof(TurningScenes))]
+        public void Landing_OnATurningKinematicPlank_MatchesBox2D(ConformanceScene scene) =>
+            SequenceCheck.AssertMatchesEngine(scene, 1, k_EngineSteps);
+
         [TestCaseSource(nameof(Scenes))]
         public void ContactSequence_OnAKinematicPlatform_MatchesBox2D(ConformanceScene scene) =>
             SequenceCheck.AssertMatchesEngine(scene, k_Contacts, k_EngineSteps);

@@ -107,6 +107,8 @@ namespace Touchdown
         }
 
         /// <summary>Index of the mover that reports <paramref name="surfaceId"/>, or −1 (a static surface).</summary>
+        /// <param name="surfaceId">A reported surface id.</param>
+        /// <returns>The mover's index in the span given to the constructor, or −1.</returns>
         public int MoverOf(int surfaceId)
         {
             if (m_Movers == null)
