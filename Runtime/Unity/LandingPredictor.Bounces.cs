@@ -19,8 +19,21 @@ namespace Touchdown
         /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
         /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>]; out of range gives <see cref="BounceStatus.InvalidSettings"/>.</param>
         /// <returns>Why the sequence stopped and how many contacts were written; without a Rigidbody2D, <see cref="BounceStatus.InvalidLaunch"/>.</returns>
-        public BounceResult PredictBounces(Span<BounceContact> contacts, int maxContacts)
+        public BounceResult PredictBounces(Span<BounceContact> contacts, int maxContacts) => PredictBounces(contacts, maxContacts, null, out _);
+
+        /// <summary>
+        /// As <see cref="PredictBounces(Span{BounceContact}, int)"/>, and writes the path of the body's position through every
+        /// contact into <paramref name="arc"/> (z = this transform's z): each flight's start, its steps and its touch (at
+        /// <see cref="BounceContact.PathIndex"/>), then the next flight. What the gizmo and arc renderers draw through bounces.
+        /// </summary>
+        /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
+        /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>].</param>
+        /// <param name="arc">Caller-owned buffer for the path; may be null. When <paramref name="arcCount"/> equals its length the path may be cut short.</param>
+        /// <param name="arcCount">Points written.</param>
+        /// <returns>Why the sequence stopped and how many contacts were written.</returns>
+        public BounceResult PredictBounces(Span<BounceContact> contacts, int maxContacts, Vector3[] arc, out int arcCount)
         {
+            arcCount = 0;
             Rigidbody2D body = Body;
             BounceSettings bounce = BounceSettings.Default;
             bounce.MaxContacts = maxContacts;
@@ -35,6 +48,16 @@ namespace Touchdown
                 return BounceSolver.Predict(new LaunchState(nan, nan, nan), settings, bounce, ref none, ref materials, contacts);
             }
 
+            Span<NVector2> path = PathBuffer(arc);
+            Vector2 offset = body.worldCenterOfMass - body.position;
+            BounceResult result = PredictBodyBounces(body, settings, bounce, ref materials, contacts, path, out int count);
+            arcCount = CopyArc(path, count, arc, offset);
+            return result;
+        }
+
+        BounceResult PredictBodyBounces(Rigidbody2D body, in PredictionSettings settings, in BounceSettings bounce,
+            ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
+        {
             Vector2 centre = body.worldCenterOfMass;
             Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
             LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
@@ -43,15 +66,15 @@ namespace Touchdown
             {
                 var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre)), m_Context);
                 var motion = caster;
-                return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts);
+                return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts, path, out count, out _);
             }
             var shape = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centre - body.position, body.rotation)), m_Context);
             var shapeMotion = shape;
-            return BounceSolver.Predict(launch, settings, bounce, ref shape, ref materials, ref shapeMotion, contacts);
+            return BounceSolver.Predict(launch, settings, bounce, ref shape, ref materials, ref shapeMotion, contacts, path, out count, out _);
         }
 
-        /// <summary>The collider a contact of the latest <see cref="PredictBounces"/> touched; null once later predictions have replaced it.</summary>
-        /// <param name="contact">A contact written by the latest <see cref="PredictBounces"/>.</param>
+        /// <summary>The collider a contact of the latest <see cref="PredictBounces(Span{BounceContact}, int)"/> touched; null once later predictions have replaced it.</summary>
+        /// <param name="contact">A contact written by the latest <see cref="PredictBounces(Span{BounceContact}, int)"/>.</param>
         /// <returns>The Collider2D, or null.</returns>
         public Collider2D GetContactCollider(in BounceContact contact) => m_Context.FindCollider(contact.Contact.SurfaceId);
 

@@ -44,6 +44,9 @@ namespace Touchdown
         /// <summary>True when the engine's continuous phase resolves the contact inside the touching step (Box2D's <c>SolveTOI</c>).</summary>
         public readonly bool TimeOfImpact;
 
+        /// <summary>Index of the touch's body position in the path buffer of the overload that writes one; −1 without a path or when the buffer filled before it.</summary>
+        public readonly int PathIndex;
+
         internal BounceContact(in LandingResult contact, Vector2 velocityAfter, int resolvedStep, Vector2 resolvedPosition,
             Vector2 positionAfter, float friction, float restitution, bool bounced, bool timeOfImpact)
         {
@@ -56,6 +59,16 @@ namespace Touchdown
             Restitution = restitution;
             Bounced = bounced;
             TimeOfImpact = timeOfImpact;
+            PathIndex = -1;
         }
+
+        BounceContact(in BounceContact other, int pathIndex)
+        {
+            this = other;
+            PathIndex = pathIndex;
+        }
+
+        /// <summary>A copy that points at <paramref name="pathIndex"/> in the path buffer.</summary>
+        internal BounceContact WithPathIndex(int pathIndex) => new BounceContact(this, pathIndex);
     }
 }

@@ -55,8 +55,38 @@ namespace Touchdown
             ref TCaster caster, ref TMaterials materials, ref TMotion motion, Span<BounceContact> contacts)
             where TCaster : ISegmentCaster
             where TMaterials : ISurfaceMaterials
+            where TMotion : ISurfaceMotion =>
+            Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts, Span<Vector2>.Empty, out _, out _);
+
+        /// <summary>
+        /// As the other overloads, and writes the path of every flight into <paramref name="path"/>: each flight's start, its steps
+        /// and its touch (the body position of <see cref="BounceContact.Contact"/>, at <see cref="BounceContact.PathIndex"/>), then
+        /// the next flight from where the body leaves the surface; the last flight ends where the sequence stopped.
+        /// </summary>
+        /// <typeparam name="TCaster">The caster type; structs are used in place, never boxed.</typeparam>
+        /// <typeparam name="TMaterials">The surface material lookup; structs are used in place, never boxed.</typeparam>
+        /// <typeparam name="TMotion">The surface velocity lookup (<see cref="StaticSurfaces"/> for a world that does not move).</typeparam>
+        /// <param name="launch">The state at the start of the sequence.</param>
+        /// <param name="settings">Model, step and limits of every flight; they bound the whole sequence.</param>
+        /// <param name="bounce">How many contacts, the bounce threshold and the body's material.</param>
+        /// <param name="caster">Sweeps the probe against the world (queries carry times from the start of the sequence).</param>
+        /// <param name="materials">The material of each surface, by the caster's surface id.</param>
+        /// <param name="motion">The velocity of each surface at a contact.</param>
+        /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
+        /// <param name="path">Caller-owned buffer for the path of the centre (may be empty).</param>
+        /// <param name="pathCount">Points written.</param>
+        /// <param name="pathTruncated">True when the path buffer filled first (it then holds the first points).</param>
+        /// <returns>Why the sequence stopped, how many contacts were written and the casts spent; never throws.</returns>
+        public static BounceResult Predict<TCaster, TMaterials, TMotion>(
+            in LaunchState launch, in PredictionSettings settings, in BounceSettings bounce,
+            ref TCaster caster, ref TMaterials materials, ref TMotion motion, Span<BounceContact> contacts,
+            Span<Vector2> path, out int pathCount, out bool pathTruncated)
+            where TCaster : ISegmentCaster
+            where TMaterials : ISurfaceMaterials
             where TMotion : ISurfaceMotion
         {
+            pathCount = 0;
+            pathTruncated = false;
             if (settings.Validate() != SettingsProblem.None || bounce.Validate() != BounceProblem.None)
                 return new BounceResult(BounceStatus.InvalidSettings, 0, false, 0, 0f);
 
@@ -87,8 +117,10 @@ namespace Touchdown
                     return new BounceResult(BounceStatus.TimeLimit, count, false, casts, (float)horizon);
 
                 var shifted = new TimeShiftedCaster<TCaster>(caster, (float)timeDone);
-                LandingResult touch = LandingSolver.Predict(flight, leg, ref shifted);
+                LandingResult touch = LandingSolver.Predict(flight, leg, ref shifted, path.Slice(pathCount), out int written, out bool cut);
                 caster = shifted.Inner;
+                pathCount += written;
+                pathTruncated |= cut;
                 casts += touch.CastCount;
                 if (touch.Status != LandingStatus.Landed)
                     return new BounceResult(StopStatus(touch.Status, count), count, false, casts,
@@ -109,7 +141,7 @@ namespace Touchdown
                 BounceContact contact = fixedStep
                     ? ResolveFixedStep(touch, flight, settings, rules, stepsDone)
                     : ResolveAnalytic(touch, settings, rules, timeDone);
-                contacts[count++] = contact;
+                contacts[count++] = contact.WithPathIndex(pathTruncated || pathCount == 0 ? -1 : pathCount - 1);
 
                 timeDone = fixedStep ? contact.ResolvedStep * step : contact.Contact.Time;
                 stepsDone = contact.ResolvedStep;

@@ -215,6 +215,40 @@ namespace Touchdown.Tests
         }
 
         [Test]
+        public void Path_RunsThroughEveryTouch_AndIsCutCleanlyWhenFull()
+        {
+            var world = Flat(out _);
+            var caster = new ReferenceCaster(world, ProbeShape.Circle(0.25f));
+            var materials = SurfaceMaterialTable.Uniform(SurfaceMaterial.Default);
+            var still = new StaticSurfaces();
+            var contacts = new BounceContact[3];
+            var path = new Vector2[400];
+            var launch = new LaunchState(new Vector2(0f, 3f), new Vector2(1f, 0f), k_Gravity);
+            BounceResult result = BounceSolver.Predict(launch, Settings(MotionModel.FixedStep), Bouncy(0.7f, 3), ref caster, ref materials, ref still,
+                contacts, path, out int count, out bool truncated);
+
+            Assert.That(result.Count, Is.EqualTo(3));
+            Assert.That(truncated, Is.False);
+            Assert.That(path[0], Is.EqualTo(launch.Position));
+            int previous = 0;
+            for (int k = 0; k < 3; k++)
+            {
+                Assert.That(contacts[k].PathIndex, Is.GreaterThan(previous), $"contact {k + 1}");
+                Assert.That(path[contacts[k].PathIndex], Is.EqualTo(contacts[k].Contact.BodyPosition), $"contact {k + 1}");
+                Assert.That(path[contacts[k].PathIndex].Y, Is.EqualTo(0.25f + 0.01f).Within(1e-3f), "the touch sits one contact offset above the ground");
+                previous = contacts[k].PathIndex;
+            }
+            Assert.That(count, Is.EqualTo(contacts[2].PathIndex + 1), "the path ends at the last touch");
+
+            var small = new Vector2[10];
+            BounceSolver.Predict(launch, Settings(MotionModel.FixedStep), Bouncy(0.7f, 3), ref caster, ref materials, ref still,
+                contacts, small, out int smallCount, out bool smallTruncated);
+            Assert.That(smallTruncated, Is.True);
+            Assert.That(smallCount, Is.EqualTo(10));
+            Assert.That(contacts[0].PathIndex, Is.EqualTo(-1), "a touch past the end of the buffer has no index");
+        }
+
+        [Test]
         public void Predict_DoesNotAllocate()
         {
             var world = Flat(out _);
