@@ -54,7 +54,7 @@ namespace Touchdown
                 float target = ToiSeparation(block.Skin);
                 float tolerance = Math.Min(k_ToiTolerance, target);
                 block.Casts++;
-                if (caster.Cast(new SweepQuery(a, b, target - tolerance, false), out CastHit impact))
+                if (caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact))
                 {
                     // The sweep gets within T − tolerance: the TOI phase stops the body where the separation is T, which
                     // lies `tolerance` earlier along the approach (separation lost per unit fraction: −n·d), yet not before
@@ -77,7 +77,8 @@ namespace Touchdown
             if (block.StepBase + k + 2 > block.LastStep)
                 return false;
             block.Casts++;
-            if (!caster.Cast(new SweepQuery(b, b, block.Skin, false), out CastHit pose))
+            float tb = (float)(ta + block.Step); // the pose after step k + 1, where the next collide phase sees the body
+            if (!caster.Cast(new SweepQuery(b, b, block.Skin, false, tb, tb), out CastHit pose))
                 return false;
             hit = new CastHit(pose.Point, pose.Normal, b, 1f, pose.SurfaceId, false);
             hitTime = (float)(ta + block.Step);
