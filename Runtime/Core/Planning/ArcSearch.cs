@@ -1,0 +1,178 @@
+using System;
+using System.Numerics;
+
+namespace Touchdown
+{
+    /// <summary>
+    /// Turns a <see cref="JumpConstraint"/> into one flight time τ and velocity V(τ), the launch whose model path passes
+    /// through the aim point at τ (<see cref="FlightModel.TrySolve"/>). Every constraint is one equation in τ:
+    /// <list type="bullet">
+    /// <item><description>flight time: τ itself;</description></item>
+    /// <item><description>smallest speed: the minimum of |V(τ)|, which falls from +∞ (τ → 0, a straight shot) and rises again
+    /// (τ → ∞, an ever higher lob); for the plain parabola |V|² = |d|²/τ² − d·g + |g|²τ²/4 is convex in τ²;</description></item>
+    /// <item><description>speed s: |V(τ)| = s on either side of that minimum, the earlier root the low arc, the later the high;</description></item>
+    /// <item><description>apex H: apex(V(τ)) = H after the apex minimum, where the target is reached on the way down.</description></item>
+    /// </list>
+    /// Searches run in ln τ, which spreads a straight shot's milliseconds and a lob's seconds evenly: a golden-section search
+    /// for the minimum, then the Illinois variant of regula falsi, bracketed and falling back to bisection, for the roots.
+    /// </summary>
+    internal static class ArcSearch
+    {
+        const int k_GoldenIterations = 40;
+        const int k_RootIterations = 48;
+
+        /// <summary>Relative accuracy of a constrained speed or apex height.</summary>
+        const double k_RelativeAccuracy = 1e-6;
+
+        /// <summary>Earliest flight time searched, in steps: a thousandth of a step is already a straight shot.</summary>
+        const double k_EarliestSteps = 1e-3;
+
+        /// <summary>Smallest bracket searched, in ln τ.</summary>
+        const double k_Bracket = 1e-12;
+
+        const double k_Golden = 0.6180339887498949; // (√5 − 1)/2
+
+        /// <summary>Finds the flight time and velocity that meet <paramref name="constraint"/> on the arc asked for.</summary>
+        /// <returns>False when no velocity within the limits passes through <paramref name="aim"/> under the constraint.</returns>
+        public static bool TrySolve(ref FlightModel model, in JumpConstraint constraint, bool highArc, Vector2 aim, float accuracy,
+            out Vector2 velocity, out double time)
+        {
+            velocity = Vector2.Zero;
+            time = 0.0;
+            double earliest = k_EarliestSteps * model.Step;
+            double latest = model.Window - model.Step;
+            if (!(latest > earliest))
+                return false;
+
+            switch (constraint.Fixed)
+            {
+                case JumpConstraint.Quantity.FlightTime:
+                    time = constraint.Value;
+                    return time >= earliest && time <= latest && model.TrySolve(aim, time, accuracy, out velocity);
+                case JumpConstraint.Quantity.ApexHeight:
+                    if (model.Gravity.Magnitude == 0f)
+                        return false; // no gravity, no apex
+                    return TryConstrained(ref model, false, constraint.Value, true, aim, accuracy, Math.Log(earliest), Math.Log(latest), out velocity, out time);
+                case JumpConstraint.Quantity.Speed:
+                    return TryConstrained(ref model, true, constraint.Value, highArc, aim, accuracy, Math.Log(earliest), Math.Log(latest), out velocity, out time);
+                default:
+                    double best = Minimum(ref model, true, aim, accuracy, Math.Log(earliest), Math.Log(latest), out double logTime);
+                    time = Math.Exp(logTime);
+                    return !double.IsPositiveInfinity(best) && model.TrySolve(aim, time, accuracy, out velocity);
+            }
+        }
+
+        /// <summary>Speed or apex equal to <paramref name="value"/>, on the early (low) or late (high) side of the minimum.</summary>
+        static bool TryConstrained(ref FlightModel model, bool speed, double value, bool late, Vector2 aim, float accuracy,
+            double lo, double hi, out Vector2 velocity, out double time)
+        {
+            velocity = Vector2.Zero;
+            time = 0.0;
+            double least = Minimum(ref model, speed, aim, accuracy, lo, hi, out double logAtLeast);
+            double slack = k_RelativeAccuracy * Math.Max(value, 1.0);
+            if (!(least <= value + slack))
+                return false; // even the best time needs more speed (or a higher apex) than allowed
+            double root = logAtLeast;
+            if (least < value - slack)
+            {
+                double end = late ? hi : lo;
+                double atEnd = Measure(ref model, speed, aim, accuracy, end, out _) - value;
+                if (!(atEnd > 0.0))
+                    return false; // the root lies beyond the searched times (a lob longer than the window)
+                if (!Root(ref model, speed, value, aim, accuracy, logAtLeast, least - value, end, atEnd, slack, out root))
+                    return false;
+            }
+            time = Math.Exp(root);
+            return model.TrySolve(aim, time, accuracy, out velocity);
+        }
+
+        /// <summary>
+        /// |V(τ)| (speed) or the apex height of V(τ) for τ = e^<paramref name="logTime"/>; +∞ when no velocity within the
+        /// limits passes through the aim at that time, NaN once the budget is spent.
+        /// </summary>
+        static double Measure(ref FlightModel model, bool speed, Vector2 aim, float accuracy, double logTime, out Vector2 velocity)
+        {
+            if (!model.TrySolve(aim, Math.Exp(logTime), accuracy, out velocity))
+                return model.Exhausted ? double.NaN : double.PositiveInfinity;
+            return speed ? velocity.Length() : model.Apex(velocity);
+        }
+
+        /// <summary>Golden-section search for the least measure over [lo, hi] (ln τ); returns it and where it is.</summary>
+        static double Minimum(ref FlightModel model, bool speed, Vector2 aim, float accuracy, double lo, double hi, out double at)
+        {
+            double a = lo, b = hi;
+            double c = b - k_Golden * (b - a), d = a + k_Golden * (b - a);
+            double fc = Sanitize(Measure(ref model, speed, aim, accuracy, c, out _));
+            double fd = Sanitize(Measure(ref model, speed, aim, accuracy, d, out _));
+            for (int i = 0; i < k_GoldenIterations && b - a > k_Bracket && !model.Exhausted; i++)
+            {
+                if (fc <= fd)
+                {
+                    b = d; d = c; fd = fc;
+                    c = b - k_Golden * (b - a);
+                    fc = Sanitize(Measure(ref model, speed, aim, accuracy, c, out _));
+                }
+                else
+                {
+                    a = c; c = d; fc = fd;
+                    d = a + k_Golden * (b - a);
+                    fd = Sanitize(Measure(ref model, speed, aim, accuracy, d, out _));
+                }
+            }
+            at = fc <= fd ? c : d;
+            return model.Exhausted ? double.PositiveInfinity : Math.Min(fc, fd);
+        }
+
+        /// <summary>
+        /// Root of measure − <paramref name="value"/> between a (value fa &lt; 0) and b (fb &gt; 0, possibly +∞), in ln τ.
+        /// Illinois: regula falsi that halves the stale end's value when the same end survives twice; bisection whenever a
+        /// value is infinite or the bracket failed to halve.
+        /// </summary>
+        static bool Root(ref FlightModel model, bool speed, double value, Vector2 aim, float accuracy,
+            double a, double fa, double b, double fb, double slack, out double root)
+        {
+            root = a;
+            double width = Math.Abs(b - a);
+            int side = 0;
+            for (int i = 0; i < k_RootIterations && !model.Exhausted; i++)
+            {
+                bool secant = !double.IsInfinity(fb) && !double.IsInfinity(fa) && fb != fa;
+                double x = secant ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
+                if (!(Math.Min(a, b) < x && x < Math.Max(a, b)))
+                    x = 0.5 * (a + b);
+                double fx = Sanitize(Measure(ref model, speed, aim, accuracy, x, out _)) - value;
+                if (Math.Abs(fx) <= slack || Math.Abs(b - a) <= k_Bracket)
+                {
+                    root = x;
+                    return true;
+                }
+                if (fx < 0.0)
+                {
+                    a = x; fa = fx;
+                    if (side == -1) fb *= 0.5;
+                    side = -1;
+                }
+                else
+                {
+                    b = x; fb = fx;
+                    if (side == 1) fa *= 0.5;
+                    side = 1;
+                }
+                double now = Math.Abs(b - a);
+                if (now > 0.5 * width && i % 2 == 1)
+                {
+                    // two steps without halving the bracket: bisect once
+                    double m = 0.5 * (a + b);
+                    double fm = Sanitize(Measure(ref model, speed, aim, accuracy, m, out _)) - value;
+                    if (fm < 0.0) { a = m; fa = fm; } else { b = m; fb = fm; }
+                    side = 0;
+                    now = Math.Abs(b - a);
+                }
+                width = now;
+            }
+            return false;
+        }
+
+        static double Sanitize(double measure) => double.IsNaN(measure) ? double.PositiveInfinity : measure;
+    }
+}

@@ -1,0 +1,230 @@
+using System;
+using System.Numerics;
+
+namespace Touchdown
+{
+    /// <summary>
+    /// The prediction's own motion model, run without casting, as the planner's function of the launch velocity: where the
+    /// body is at time τ and how high it climbs. The fixed-step model replays <see cref="FixedStepIntegrator"/> (damping,
+    /// speed cap, rise/fall multipliers, terminal speed) and places τ on the straight segment of its step, exactly as the
+    /// engine moves; the analytic and paper models use <see cref="AnalyticTrajectory"/>. Every run counts against
+    /// <see cref="Budget"/>, so a plan's work is bounded.
+    /// </summary>
+    internal struct FlightModel
+    {
+        /// <summary>Newton iterations per <see cref="TrySolve"/>.</summary>
+        const int k_MaxNewton = 12;
+
+        /// <summary>Halvings of a Newton step that made the miss worse.</summary>
+        const int k_MaxBacktracks = 5;
+
+        /// <summary>Finite-difference step for the Jacobian, relative to the speed (at least 1 world unit per second).</summary>
+        const float k_DifferenceStep = 1e-3f;
+
+        readonly LaunchState m_Launch;
+        readonly PredictionSettings m_Settings;
+        readonly bool m_FixedStep;
+        readonly bool m_Linear;
+        readonly double m_Step;
+        readonly double m_DampingFactor;
+        readonly int m_Steps;
+        readonly float m_SpeedLimit;
+        readonly ControllerGravity m_Gravity;
+
+        /// <summary>Model runs done so far.</summary>
+        public int Evaluations;
+
+        /// <summary>Model runs allowed in total; once spent, every solve fails.</summary>
+        public int Budget;
+
+        public FlightModel(in LaunchState launch, in PredictionSettings settings, int budget)
+        {
+            m_Launch = new LaunchState(launch.Position, Vector2.Zero, launch.Gravity, launch.GravityScale, launch.LinearDamping);
+            m_Settings = settings;
+            m_FixedStep = settings.Model == MotionModel.FixedStep;
+            m_Step = settings.ActiveStep;
+            m_Steps = settings.EffectiveSteps;
+            m_Gravity = new ControllerGravity(launch, settings);
+            m_Linear = settings.IsPlainGravity || m_Gravity.Magnitude == 0f;
+            m_DampingFactor = m_FixedStep ? 1.0 / (1.0 + settings.FixedDeltaTime * (double)launch.LinearDamping) : 1.0;
+            // Beyond the per-step cap the engine rescales the velocity, so a faster launch is the capped one in disguise.
+            m_SpeedLimit = m_FixedStep ? Math.Min(settings.MaxTranslationSpeed, PredictionLimits.MaxSpeed) : PredictionLimits.MaxSpeed;
+            Evaluations = 0;
+            Budget = budget;
+        }
+
+        public Vector2 Start => m_Launch.Position;
+
+        public ControllerGravity Gravity => m_Gravity;
+
+        /// <summary>Length of one step of the active model (seconds).</summary>
+        public double Step => m_Step;
+
+        /// <summary>Seconds the prediction searches: the effective steps × the step.</summary>
+        public double Window => m_Steps * m_Step;
+
+        /// <summary>Fastest launch the planner may return (world units per second).</summary>
+        public float SpeedLimit => m_SpeedLimit;
+
+        public bool Exhausted => Evaluations >= Budget;
+
+        /// <summary>The launch state of a planned velocity: the given launch with <paramref name="velocity"/>.</summary>
+        public LaunchState With(Vector2 velocity) =>
+            new LaunchState(m_Launch.Position, velocity, m_Launch.Gravity, m_Launch.GravityScale, m_Launch.LinearDamping);
+
+        /// <summary>
+        /// Body position at <paramref name="time"/> (0 &lt; time ≤ <see cref="Window"/>) after a launch with
+        /// <paramref name="velocity"/>. Fixed-step: after n = ⌈τ/h⌉ steps, x(τ) = x_{n−1} + f·(x_n − x_{n−1}) with
+        /// f = τ/h − (n − 1), the straight segment the engine moves along during step n.
+        /// </summary>
+        public bool TryPositionAt(Vector2 velocity, double time, out Vector2 position)
+        {
+            Evaluations++;
+            if (!m_FixedStep)
+            {
+                position = new AnalyticTrajectory(With(velocity), m_Settings).PositionAt((float)time);
+                return FiniteMath.IsWithin(position, PredictionLimits.MaxCoordinate);
+            }
+
+            int n = Math.Max(1, Math.Min(m_Steps, (int)Math.Ceiling(time / m_Step - 1e-9)));
+            var integrator = new FixedStepIntegrator(With(velocity), m_Settings);
+            var hook = new NoExtraAcceleration();
+            Vector2 previous = integrator.Position;
+            for (int i = 0; i < n; i++)
+            {
+                previous = integrator.Position;
+                integrator.Step(ref hook);
+            }
+            float f = (float)Math.Max(0.0, Math.Min(1.0, time / m_Step - (n - 1)));
+            position = previous + f * (integrator.Position - previous);
+            return FiniteMath.IsWithin(position, PredictionLimits.MaxCoordinate);
+        }
+
+        /// <summary>
+        /// ∂x(τ)/∂v₀ of the model without controller tweaks and below the cap, where the path is affine in the launch velocity.
+        /// Each step multiplies the velocity by r = 1/(1 + h·c), so v_k depends on v₀ through r^k and
+        /// x_n = x₀ + h·Σ_{k=1..n} v_k gives ∂x(τ)/∂v₀ = h·(Σ_{k=1..n−1} r^k + f·r^n). Analytic: x = x₀ + v₀τ + gτ²/2, slope τ.
+        /// </summary>
+        double Slope(double time)
+        {
+            if (!m_FixedStep)
+                return time;
+            int n = Math.Max(1, (int)Math.Ceiling(time / m_Step - 1e-9));
+            double f = Math.Max(0.0, Math.Min(1.0, time / m_Step - (n - 1)));
+            double r = m_DampingFactor;
+            double sum = r < 1.0 ? r * (1.0 - Math.Pow(r, n - 1)) / (1.0 - r) : n - 1;
+            return m_Step * (sum + f * Math.Pow(r, n));
+        }
+
+        /// <summary>
+        /// The launch velocity whose path passes through <paramref name="aim"/> at <paramref name="time"/>. The start is the
+        /// affine model's exact answer, v = (aim − x(τ; 0)) / slope, which needs no iteration without controller tweaks and
+        /// below the cap; otherwise Newton's method with a finite-difference Jacobian and step halving follows.
+        /// Fails when the miss does not fall below <paramref name="accuracy"/> or the velocity exceeds <see cref="SpeedLimit"/>.
+        /// </summary>
+        public bool TrySolve(Vector2 aim, double time, float accuracy, out Vector2 velocity)
+        {
+            velocity = Vector2.Zero;
+            double slope = Slope(time);
+            if (!(slope > 0.0) || Exhausted || !TryPositionAt(Vector2.Zero, time, out Vector2 drift))
+                return false;
+            velocity = (aim - drift) / (float)slope;
+            if (!FiniteMath.IsWithin(velocity, PredictionLimits.MaxSpeed) || !TryMiss(velocity, aim, time, out Vector2 miss))
+                return false;
+
+            for (int i = 0; i < k_MaxNewton && miss.Length() > accuracy; i++)
+            {
+                if (!TryNewtonStep(aim, time, velocity, miss, m_Linear && i < 2 ? slope : 0.0, out Vector2 next, out Vector2 nextMiss))
+                    return false;
+                velocity = next;
+                miss = nextMiss;
+            }
+            return miss.Length() <= accuracy && velocity.Length() <= m_SpeedLimit;
+        }
+
+        /// <summary>
+        /// One Newton step on miss(v) = x(τ; v) − aim, halving it while it makes the miss worse. A positive
+        /// <paramref name="slope"/> stands in for the Jacobian (slope·I, the affine model); 0 measures it by finite differences.
+        /// </summary>
+        bool TryNewtonStep(Vector2 aim, double time, Vector2 velocity, Vector2 miss, double slope, out Vector2 next, out Vector2 nextMiss)
+        {
+            next = velocity;
+            nextMiss = miss;
+            Vector2 step;
+            if (slope > 0.0)
+            {
+                step = -miss / (float)slope;
+            }
+            else
+            {
+                float delta = k_DifferenceStep * Math.Max(1f, velocity.Length());
+                if (!TryMiss(velocity + new Vector2(delta, 0f), aim, time, out Vector2 mx) || !TryMiss(velocity + new Vector2(0f, delta), aim, time, out Vector2 my))
+                    return false;
+                // Columns of J = ∂x/∂v; solve J·step = −miss by Cramer's rule (2×2).
+                double ax = (mx.X - miss.X) / delta, ay = (mx.Y - miss.Y) / delta;
+                double bx = (my.X - miss.X) / delta, by = (my.Y - miss.Y) / delta;
+                double det = ax * by - bx * ay;
+                if (!(Math.Abs(det) > 1e-12 * (ax * ax + ay * ay + bx * bx + by * by)))
+                    return false;
+                step = new Vector2((float)((-miss.X * by + bx * miss.Y) / det), (float)((-ax * miss.Y + ay * miss.X) / det));
+            }
+
+            float current = miss.Length();
+            for (int k = 0; k <= k_MaxBacktracks; k++, step *= 0.5f)
+            {
+                Vector2 candidate = velocity + step;
+                if (!FiniteMath.IsWithin(candidate, PredictionLimits.MaxSpeed))
+                    continue;
+                if (!TryMiss(candidate, aim, time, out Vector2 candidateMiss))
+                    return false;
+                if (candidateMiss.Length() < current)
+                {
+                    next = candidate;
+                    nextMiss = candidateMiss;
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        bool TryMiss(Vector2 velocity, Vector2 aim, double time, out Vector2 miss)
+        {
+            miss = default;
+            if (Exhausted || !TryPositionAt(velocity, time, out Vector2 position))
+                return false;
+            miss = position - aim;
+            return true;
+        }
+
+        /// <summary>
+        /// Highest point of the path above the launch, measured against gravity (world units): the top step position of the
+        /// fixed-step model (the engine's body is only ever at step positions), u₀²/(2·g·rise) for the analytic curve with
+        /// u₀ the launch speed against gravity. +∞ when the body never stops rising within the window; NaN once the budget is spent.
+        /// </summary>
+        public double Apex(Vector2 velocity)
+        {
+            if (Exhausted)
+                return double.NaN;
+            Evaluations++;
+            Vector2 up = m_Gravity.Up;
+            double rise = m_Gravity.Magnitude * (double)m_Gravity.RiseMultiplier;
+            if (!m_FixedStep)
+            {
+                double u = Vector2.Dot(velocity, up);
+                return u <= 0.0 ? 0.0 : rise > 0.0 ? u * u / (2.0 * rise) : double.PositiveInfinity;
+            }
+
+            var integrator = new FixedStepIntegrator(With(velocity), m_Settings);
+            var hook = new NoExtraAcceleration();
+            double top = 0.0;
+            for (int i = 0; i < m_Steps; i++)
+            {
+                integrator.Step(ref hook);
+                top = Math.Max(top, Vector2.Dot(integrator.Position - m_Launch.Position, up));
+                if (Vector2.Dot(integrator.Velocity, up) <= 0f)
+                    return top;
+            }
+            return double.PositiveInfinity; // still rising when the window ends
+        }
+    }
+}

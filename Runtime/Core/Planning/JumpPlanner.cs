@@ -1,0 +1,124 @@
+using System;
+using System.Numerics;
+
+namespace Touchdown
+{
+    /// <summary>
+    /// The inverse of <see cref="LandingSolver"/>: the launch velocity whose prediction first touches a surface at a chosen
+    /// target point, under one <see cref="JumpConstraint"/>. Engine-free, allocation-free and never throws.
+    /// <para>
+    /// The planner solves on the prediction's own motion model (the fixed-step replay of the engine with damping, speed cap,
+    /// rise/fall multipliers and terminal speed, or the analytic curve), starting from the affine closed form
+    /// v = (aim − x(τ; 0)) / slope(τ), which is the parabola's v = (d − g·τ²/2)/τ without damping; root finding over the flight
+    /// time τ meets the constraint (<c>Documentation~/jump-planner.md</c> derives it). Each candidate is then predicted with
+    /// the caller's caster and settings, so the answer is checked against the same probe shape and world as any prediction:
+    /// when the contact lies off the target by the probe's own extent (a circle touches before its centre arrives), the aim
+    /// point is moved by that offset and solved again; when something else is touched first, the other arc is tried.
+    /// </para>
+    /// </summary>
+    public static class JumpPlanner
+    {
+        /// <summary>How close the predicted contact point must come to the target by default (world units).</summary>
+        public const float DefaultTolerance = 0.01f;
+
+        /// <summary>Smallest tolerance accepted (world units).</summary>
+        public const float MinTolerance = 1e-4f;
+
+        /// <summary>Largest tolerance accepted (world units).</summary>
+        public const float MaxTolerance = 1f;
+
+        /// <summary>Most runs of the motion model per plan (each integrates the path once to a trial time, casting nothing).</summary>
+        public const int MaxIterations = 20_000;
+
+        /// <summary>
+        /// Most predictions per arc: the first aims at the target, later ones correct the aim for the probe's extent
+        /// (casts per plan are therefore at most 2 × this × <see cref="PredictionLimits.MaxCasts(int)"/> of the effective steps).
+        /// </summary>
+        public const int MaxPredictionsPerArc = 5;
+
+        /// <summary>A correction must at least halve the miss, or the arc counts as touching something else first.</summary>
+        const float k_Shrink = 0.5f;
+
+        /// <summary>The model is solved to this fraction of the tolerance, so the prediction's own error decides.</summary>
+        const float k_SolveFraction = 0.01f;
+
+        /// <summary>Plans the launch velocity that lands the body on <paramref name="target"/>.</summary>
+        /// <typeparam name="TCaster">The caster type; structs are used in place, never boxed.</typeparam>
+        /// <param name="launch">Where the body starts, its gravity, gravity scale and damping; its velocity is ignored.</param>
+        /// <param name="target">The point on a surface the body should first touch (world units).</param>
+        /// <param name="constraint">What is held fixed; see <see cref="JumpConstraint"/>.</param>
+        /// <param name="settings">The prediction settings, used unchanged for every prediction of the plan.</param>
+        /// <param name="caster">Sweeps the body's probe against the world.</param>
+        /// <param name="tolerance">How close the predicted contact point must come to the target (world units), in [<see cref="MinTolerance"/>, <see cref="MaxTolerance"/>].</param>
+        /// <returns>The plan; never throws for bad input (see <see cref="JumpPlanStatus"/>).</returns>
+        public static JumpPlan Plan<TCaster>(in LaunchState launch, Vector2 target, in JumpConstraint constraint,
+            in PredictionSettings settings, ref TCaster caster, float tolerance = DefaultTolerance)
+            where TCaster : ISegmentCaster
+        {
+            if (settings.Validate() != SettingsProblem.None || !constraint.IsValid || !(tolerance >= MinTolerance && tolerance <= MaxTolerance))
+                return JumpPlan.Without(JumpPlanStatus.InvalidSettings);
+            var still = new LaunchState(launch.Position, Vector2.Zero, launch.Gravity, launch.GravityScale, launch.LinearDamping);
+            if (!still.IsValid || !FiniteMath.IsWithin(target, PredictionLimits.MaxCoordinate))
+                return JumpPlan.Without(JumpPlanStatus.InvalidLaunch);
+            if (!caster.SupportsProbe)
+                return JumpPlan.Without(JumpPlanStatus.UnsupportedProbe);
+
+            var model = new FlightModel(still, settings, MaxIterations);
+            int casts = 0;
+            bool asked = constraint.HighArc;
+            JumpPlan plan = PlanArc(ref model, constraint, asked, target, tolerance, settings, ref caster, ref casts);
+            if (plan.Status != JumpPlanStatus.Found && constraint.Fixed == JumpConstraint.Quantity.Speed)
+            {
+                JumpPlan other = PlanArc(ref model, constraint, !asked, target, tolerance, settings, ref caster, ref casts);
+                // The other arc replaces the one asked for when it lands, or when it is the only one that reaches the target at all.
+                if (other.Status == JumpPlanStatus.Found || (plan.Status == JumpPlanStatus.Unreachable && other.Status == JumpPlanStatus.Blocked))
+                    plan = other;
+            }
+            return plan.WithCost(casts, model.Evaluations);
+        }
+
+        /// <summary>
+        /// Solves one arc and checks it by prediction. The first prediction aims the path at the target itself; its contact
+        /// point P and body position C give the probe's offset C − P, so the second aims at target + (C − P), which lands
+        /// exactly on a flat surface; later ones move the aim by the remaining miss. A contact before the path reaches the aim
+        /// that these corrections do not pull onto the target is something else touched first: <see cref="JumpPlanStatus.Blocked"/>.
+        /// A path that passes the aim without touching means there is nothing to land on there: <see cref="JumpPlanStatus.Unreachable"/>.
+        /// </summary>
+        static JumpPlan PlanArc<TCaster>(ref FlightModel model, in JumpConstraint constraint, bool high, Vector2 target, float tolerance,
+            in PredictionSettings settings, ref TCaster caster, ref int casts)
+            where TCaster : ISegmentCaster
+        {
+            JumpPlan plan = JumpPlan.Without(JumpPlanStatus.Unreachable);
+            Vector2 aim = target;
+            float lastMiss = float.PositiveInfinity;
+            for (int attempt = 0; attempt < MaxPredictionsPerArc; attempt++)
+            {
+                float accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
+                if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, out Vector2 velocity, out double time))
+                    return plan;
+
+                LandingResult landing = LandingSolver.Predict(model.With(velocity), settings, ref caster);
+                casts += landing.CastCount;
+                bool touched = landing.Status == LandingStatus.Landed || landing.Status == LandingStatus.StartedInside;
+                float miss = touched ? Vector2.Distance(landing.Point, target) : float.PositiveInfinity;
+                if (landing.Status == LandingStatus.Landed && miss <= tolerance)
+                    return new JumpPlan(JumpPlanStatus.Found, velocity, landing, high, miss, 0, 0);
+
+                bool first = landing.Status == LandingStatus.StartedInside
+                    || (landing.Status == LandingStatus.Landed && landing.Time <= time + model.Step);
+                if (!first)
+                    return attempt == 0 ? new JumpPlan(JumpPlanStatus.Unreachable, velocity, landing, high, miss, 0, 0) : plan;
+                plan = new JumpPlan(JumpPlanStatus.Blocked, velocity, landing, high, miss, 0, 0);
+                if (landing.Status == LandingStatus.StartedInside || (attempt > 0 && miss > k_Shrink * lastMiss))
+                    return plan;
+
+                aim = attempt == 0 ? target + (landing.BodyPosition - landing.Point) : aim + (target - landing.Point);
+                lastMiss = miss;
+            }
+            return plan;
+        }
+
+        /// <summary>A few float steps at the aim's magnitude: the model cannot place a path more finely than that.</summary>
+        static float Resolution(Vector2 point) => 8f * 1.2e-7f * Math.Max(1f, Math.Max(Math.Abs(point.X), Math.Abs(point.Y)));
+    }
+}
