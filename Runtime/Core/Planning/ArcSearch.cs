@@ -13,16 +13,24 @@ namespace Touchdown
     /// <item><description>speed s: |V(τ)| = s on either side of that minimum, the earlier root the low arc, the later the high;</description></item>
     /// <item><description>apex H: apex(V(τ)) = H after the apex minimum, where the target is reached on the way down.</description></item>
     /// </list>
-    /// Searches run in ln τ, which spreads a straight shot's milliseconds and a lob's seconds evenly: a golden-section search
-    /// for the minimum, then the Illinois variant of regula falsi, bracketed and falling back to bisection, for the roots.
+    /// Searches run in ln τ, which spreads a straight shot's milliseconds and a lob's seconds evenly: a coarse grid first
+    /// (times with no velocity within the limits read +∞, so the valley between a too-fast shot and a too-long lob is found
+    /// whatever lies around it), then a golden-section search for the minimum between the best sample's neighbours, and the
+    /// Illinois variant of regula falsi, bracketed by grid samples and falling back to bisection, for the roots.
     /// </summary>
     internal static class ArcSearch
     {
-        const int k_GoldenIterations = 40;
+        /// <summary>Samples of the first, coarse pass over ln τ.</summary>
+        const int k_GridPoints = 32;
+
+        const int k_GoldenIterations = 30;
         const int k_RootIterations = 48;
 
         /// <summary>Relative accuracy of a constrained speed or apex height.</summary>
         const double k_RelativeAccuracy = 1e-6;
+
+        /// <summary>The constraint is confirmed at the answer to this multiple of the search accuracy.</summary>
+        const double k_Confirm = 10.0;
 
         /// <summary>Earliest flight time searched, in steps: a thousandth of a step is already a straight shot.</summary>
         const double k_EarliestSteps = 1e-3;
@@ -43,47 +51,78 @@ namespace Touchdown
             double latest = model.Window - model.Step;
             if (!(latest > earliest))
                 return false;
-
-            switch (constraint.Fixed)
+            if (constraint.Fixed == JumpConstraint.Quantity.FlightTime)
             {
-                case JumpConstraint.Quantity.FlightTime:
-                    time = constraint.Value;
-                    return time >= earliest && time <= latest && model.TrySolve(aim, time, accuracy, out velocity);
-                case JumpConstraint.Quantity.ApexHeight:
-                    if (model.Gravity.Magnitude == 0f)
-                        return false; // no gravity, no apex
-                    return TryConstrained(ref model, false, constraint.Value, true, aim, accuracy, Math.Log(earliest), Math.Log(latest), out velocity, out time);
-                case JumpConstraint.Quantity.Speed:
-                    return TryConstrained(ref model, true, constraint.Value, highArc, aim, accuracy, Math.Log(earliest), Math.Log(latest), out velocity, out time);
-                default:
-                    double best = Minimum(ref model, true, aim, accuracy, Math.Log(earliest), Math.Log(latest), out double logTime);
-                    time = Math.Exp(logTime);
-                    return !double.IsPositiveInfinity(best) && model.TrySolve(aim, time, accuracy, out velocity);
+                time = constraint.Value;
+                return time >= earliest && time <= latest && (model.TrySolve(aim, time, accuracy, out velocity) || model.Nearest);
             }
-        }
+            bool speed = constraint.Fixed != JumpConstraint.Quantity.ApexHeight;
+            if (!speed && model.Gravity.Magnitude == 0f)
+                return false; // no gravity, no apex
 
-        /// <summary>Speed or apex equal to <paramref name="value"/>, on the early (low) or late (high) side of the minimum.</summary>
-        static bool TryConstrained(ref FlightModel model, bool speed, double value, bool late, Vector2 aim, float accuracy,
-            double lo, double hi, out Vector2 velocity, out double time)
-        {
-            velocity = Vector2.Zero;
-            time = 0.0;
-            double least = Minimum(ref model, speed, aim, accuracy, lo, hi, out double logAtLeast);
-            double slack = k_RelativeAccuracy * Math.Max(value, 1.0);
-            if (!(least <= value + slack))
-                return false; // even the best time needs more speed (or a higher apex) than allowed
-            double root = logAtLeast;
-            if (least < value - slack)
+            // Sample the measure on a grid in ln τ first: a straight shot above the speed limit, a lob beyond the window
+            // and an aim inside a jump of the path have no velocity (+∞), and the grid finds the valley between them.
+            Span<double> grid = stackalloc double[k_GridPoints];
+            double lo = Math.Log(earliest), hi = Math.Log(latest), spacing = (hi - lo) / (k_GridPoints - 1);
+            int best = -1;
+            for (int k = 0; k < k_GridPoints; k++)
             {
-                double end = late ? hi : lo;
-                double atEnd = Measure(ref model, speed, aim, accuracy, end, out _) - value;
-                if (!(atEnd > 0.0))
-                    return false; // the root lies beyond the searched times (a lob longer than the window)
-                if (!Root(ref model, speed, value, aim, accuracy, logAtLeast, least - value, end, atEnd, slack, out root))
+                grid[k] = Sanitize(Measure(ref model, speed, aim, accuracy, lo + k * spacing, out _));
+                if (!double.IsPositiveInfinity(grid[k]) && (best < 0 || grid[k] < grid[best]))
+                    best = k;
+            }
+            if (best < 0)
+                return false;
+            double least = Minimum(ref model, speed, aim, accuracy,
+                lo + Math.Max(0, best - 1) * spacing, lo + Math.Min(k_GridPoints - 1, best + 1) * spacing, out double atLeast);
+            if (!(least <= grid[best]))
+            {
+                least = grid[best];
+                atLeast = lo + best * spacing;
+            }
+
+            double root = atLeast;
+            if (constraint.Fixed != JumpConstraint.Quantity.None)
+            {
+                double value = constraint.Value;
+                double slack = k_RelativeAccuracy * Math.Max(value, 1.0);
+                if (!(least <= value + slack))
+                    return false; // even the best time needs more speed (or a higher apex) than asked for
+                bool late = highArc || !speed; // an apex is met on the way down: the later root
+                if (least < value - slack && !TryRoot(ref model, speed, value, slack, late, aim, accuracy, grid, best, lo, spacing, atLeast, least, out root))
                     return false;
             }
+
             time = Math.Exp(root);
-            return model.TrySolve(aim, time, accuracy, out velocity);
+            if (!model.TrySolve(aim, time, accuracy, out velocity) && !model.Nearest)
+                return false;
+            if (constraint.Fixed == JumpConstraint.Quantity.None)
+                return true;
+            // A root bracketed across a jump of the path is no root: the constraint must hold at the answer itself.
+            double reached = speed ? velocity.Length() : model.Apex(velocity);
+            return Math.Abs(reached - constraint.Value) <= k_Confirm * k_RelativeAccuracy * Math.Max(constraint.Value, 1.0);
+        }
+
+        /// <summary>
+        /// The root of measure = <paramref name="value"/> on the early or late side of the minimum: the grid point nearest the
+        /// minimum on that side whose measure exceeds the value brackets it with its inner neighbour (or the minimum itself).
+        /// </summary>
+        static bool TryRoot(ref FlightModel model, bool speed, double value, double slack, bool late, Vector2 aim, float accuracy,
+            ReadOnlySpan<double> grid, int best, double lo, double spacing, double atLeast, double least, out double root)
+        {
+            root = atLeast;
+            int direction = late ? 1 : -1;
+            for (int k = best + direction; k >= 0 && k < grid.Length; k += direction)
+            {
+                if (!(grid[k] > value))
+                    continue;
+                int inner = k - direction;
+                bool fromMinimum = inner == best;
+                double a = fromMinimum ? atLeast : lo + inner * spacing;
+                double fa = (fromMinimum ? least : grid[inner]) - value;
+                return fa < 0.0 && Root(ref model, speed, value, aim, accuracy, a, fa, lo + k * spacing, grid[k] - value, slack, out root);
+            }
+            return false; // the root lies beyond the searched times (a lob longer than the window)
         }
 
         /// <summary>
@@ -92,7 +131,7 @@ namespace Touchdown
         /// </summary>
         static double Measure(ref FlightModel model, bool speed, Vector2 aim, float accuracy, double logTime, out Vector2 velocity)
         {
-            if (!model.TrySolve(aim, Math.Exp(logTime), accuracy, out velocity))
+            if (!model.TrySolve(aim, Math.Exp(logTime), accuracy, out velocity) && !model.Nearest)
                 return model.Exhausted ? double.NaN : double.PositiveInfinity;
             return speed ? velocity.Length() : model.Apex(velocity);
         }

@@ -10,17 +10,8 @@ namespace Touchdown
     /// engine moves; the analytic and paper models use <see cref="AnalyticTrajectory"/>. Every run counts against
     /// <see cref="Budget"/>, so a plan's work is bounded.
     /// </summary>
-    internal struct FlightModel
+    internal partial struct FlightModel
     {
-        /// <summary>Newton iterations per <see cref="TrySolve"/>.</summary>
-        const int k_MaxNewton = 12;
-
-        /// <summary>Halvings of a Newton step that made the miss worse.</summary>
-        const int k_MaxBacktracks = 5;
-
-        /// <summary>Finite-difference step for the Jacobian, relative to the speed (at least 1 world unit per second).</summary>
-        const float k_DifferenceStep = 1e-3f;
-
         readonly LaunchState m_Launch;
         readonly PredictionSettings m_Settings;
         readonly bool m_FixedStep;
@@ -37,6 +28,13 @@ namespace Touchdown
         /// <summary>Model runs allowed in total; once spent, every solve fails.</summary>
         public int Budget;
 
+        /// <summary>
+        /// Set by a failed <see cref="TrySolve"/> whose aim lies in a jump of the path: its velocity is then the launch at the
+        /// jump's edge, whose path passes as close to the aim as any does at that time (the rest of the plan may still use it,
+        /// since only the prediction decides whether the target is touched).
+        /// </summary>
+        public bool Nearest;
+
         public FlightModel(in LaunchState launch, in PredictionSettings settings, int budget)
         {
             m_Launch = new LaunchState(launch.Position, Vector2.Zero, launch.Gravity, launch.GravityScale, launch.LinearDamping);
@@ -51,6 +49,7 @@ namespace Touchdown
             m_SpeedLimit = m_FixedStep ? Math.Min(settings.MaxTranslationSpeed, PredictionLimits.MaxSpeed) : PredictionLimits.MaxSpeed;
             Evaluations = 0;
             Budget = budget;
+            Nearest = false;
         }
 
         public Vector2 Start => m_Launch.Position;
@@ -77,7 +76,7 @@ namespace Touchdown
         /// <paramref name="velocity"/>. Fixed-step: after n = ⌈τ/h⌉ steps, x(τ) = x_{n−1} + f·(x_n − x_{n−1}) with
         /// f = τ/h − (n − 1), the straight segment the engine moves along during step n.
         /// </summary>
-        public bool TryPositionAt(Vector2 velocity, double time, out Vector2 position)
+        bool TryPositionAt(Vector2 velocity, double time, out Vector2 position)
         {
             Evaluations++;
             if (!m_FixedStep)
@@ -105,7 +104,7 @@ namespace Touchdown
         /// Each step multiplies the velocity by r = 1/(1 + h·c), so v_k depends on v₀ through r^k and
         /// x_n = x₀ + h·Σ_{k=1..n} v_k gives ∂x(τ)/∂v₀ = h·(Σ_{k=1..n−1} r^k + f·r^n). Analytic: x = x₀ + v₀τ + gτ²/2, slope τ.
         /// </summary>
-        double Slope(double time)
+        internal double Slope(double time)
         {
             if (!m_FixedStep)
                 return time;
@@ -114,77 +113,6 @@ namespace Touchdown
             double r = m_DampingFactor;
             double sum = r < 1.0 ? r * (1.0 - Math.Pow(r, n - 1)) / (1.0 - r) : n - 1;
             return m_Step * (sum + f * Math.Pow(r, n));
-        }
-
-        /// <summary>
-        /// The launch velocity whose path passes through <paramref name="aim"/> at <paramref name="time"/>. The start is the
-        /// affine model's exact answer, v = (aim − x(τ; 0)) / slope, which needs no iteration without controller tweaks and
-        /// below the cap; otherwise Newton's method with a finite-difference Jacobian and step halving follows.
-        /// Fails when the miss does not fall below <paramref name="accuracy"/> or the velocity exceeds <see cref="SpeedLimit"/>.
-        /// </summary>
-        public bool TrySolve(Vector2 aim, double time, float accuracy, out Vector2 velocity)
-        {
-            velocity = Vector2.Zero;
-            double slope = Slope(time);
-            if (!(slope > 0.0) || Exhausted || !TryPositionAt(Vector2.Zero, time, out Vector2 drift))
-                return false;
-            velocity = (aim - drift) / (float)slope;
-            if (!FiniteMath.IsWithin(velocity, PredictionLimits.MaxSpeed) || !TryMiss(velocity, aim, time, out Vector2 miss))
-                return false;
-
-            for (int i = 0; i < k_MaxNewton && miss.Length() > accuracy; i++)
-            {
-                if (!TryNewtonStep(aim, time, velocity, miss, m_Linear && i < 2 ? slope : 0.0, out Vector2 next, out Vector2 nextMiss))
-                    return false;
-                velocity = next;
-                miss = nextMiss;
-            }
-            return miss.Length() <= accuracy && velocity.Length() <= m_SpeedLimit;
-        }
-
-        /// <summary>
-        /// One Newton step on miss(v) = x(τ; v) − aim, halving it while it makes the miss worse. A positive
-        /// <paramref name="slope"/> stands in for the Jacobian (slope·I, the affine model); 0 measures it by finite differences.
-        /// </summary>
-        bool TryNewtonStep(Vector2 aim, double time, Vector2 velocity, Vector2 miss, double slope, out Vector2 next, out Vector2 nextMiss)
-        {
-            next = velocity;
-            nextMiss = miss;
-            Vector2 step;
-            if (slope > 0.0)
-            {
-                step = -miss / (float)slope;
-            }
-            else
-            {
-                float delta = k_DifferenceStep * Math.Max(1f, velocity.Length());
-                if (!TryMiss(velocity + new Vector2(delta, 0f), aim, time, out Vector2 mx) || !TryMiss(velocity + new Vector2(0f, delta), aim, time, out Vector2 my))
-                    return false;
-                // Columns of J = ∂x/∂v; solve J·step = −miss by Cramer's rule (2×2).
-                double ax = (mx.X - miss.X) / delta, ay = (mx.Y - miss.Y) / delta;
-                double bx = (my.X - miss.X) / delta, by = (my.Y - miss.Y) / delta;
-                double det = ax * by - bx * ay;
-                if (!(Math.Abs(det) > 1e-12 * (ax * ax + ay * ay + bx * bx + by * by)))
-                    return false;
-                step = new Vector2((float)((-miss.X * by + bx * miss.Y) / det), (float)((-ax * miss.Y + ay * miss.X) / det));
-            }
-
-            float current = miss.Length();
-            for (int k = 0; k <= k_MaxBacktracks; k++, step *= 0.5f)
-            {
-                Vector2 candidate = velocity + step;
-                if (!FiniteMath.IsWithin(candidate, PredictionLimits.MaxSpeed))
-                    continue;
-                if (!TryMiss(candidate, aim, time, out Vector2 candidateMiss))
-                    return false;
-                if (candidateMiss.Length() < current)
-                {
-                    next = candidate;
-                    nextMiss = candidateMiss;
-                    return true;
-                }
-            }
-            return false;
         }
 
         bool TryMiss(Vector2 velocity, Vector2 aim, double time, out Vector2 miss)

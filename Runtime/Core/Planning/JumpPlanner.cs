@@ -90,7 +90,8 @@ namespace Touchdown
         {
             JumpPlan plan = JumpPlan.Without(JumpPlanStatus.Unreachable);
             Vector2 aim = target;
-            float lastMiss = float.PositiveInfinity;
+            float lastError = float.PositiveInfinity;
+            bool timed = constraint.Fixed == JumpConstraint.Quantity.FlightTime;
             for (int attempt = 0; attempt < MaxPredictionsPerArc; attempt++)
             {
                 float accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
@@ -101,7 +102,10 @@ namespace Touchdown
                 casts += landing.CastCount;
                 bool touched = landing.Status == LandingStatus.Landed || landing.Status == LandingStatus.StartedInside;
                 float miss = touched ? Vector2.Distance(landing.Point, target) : float.PositiveInfinity;
-                if (landing.Status == LandingStatus.Landed && miss <= tolerance)
+                // A fixed flight time must hold too: off by as long as the body takes to cover the tolerance at impact.
+                float late = timed ? Math.Abs(landing.Time - (float)time) * Math.Max(1f, landing.ImpactVelocity.Length()) : 0f;
+                float error = Math.Max(miss, late);
+                if (landing.Status == LandingStatus.Landed && error <= tolerance)
                     return new JumpPlan(JumpPlanStatus.Found, velocity, landing, high, miss, 0, 0);
 
                 bool first = landing.Status == LandingStatus.StartedInside
@@ -109,11 +113,13 @@ namespace Touchdown
                 if (!first)
                     return attempt == 0 ? new JumpPlan(JumpPlanStatus.Unreachable, velocity, landing, high, miss, 0, 0) : plan;
                 plan = new JumpPlan(JumpPlanStatus.Blocked, velocity, landing, high, miss, 0, 0);
-                if (landing.Status == LandingStatus.StartedInside || (attempt > 0 && miss > k_Shrink * lastMiss))
+                if (landing.Status == LandingStatus.StartedInside || (attempt > 0 && error > k_Shrink * lastError))
                     return plan;
 
-                aim = attempt == 0 ? target + (landing.BodyPosition - landing.Point) : aim + (target - landing.Point);
-                lastMiss = miss;
+                // The body's offset from its contact point, C − P, put on the target; with a free flight time, later
+                // attempts move the aim by the miss instead, which also absorbs a contact made before the aim is reached.
+                aim = attempt == 0 || timed ? target + (landing.BodyPosition - landing.Point) : aim + (target - landing.Point);
+                lastError = error;
             }
             return plan;
         }
