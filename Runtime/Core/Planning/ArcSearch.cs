@@ -21,9 +21,9 @@ namespace Touchdown
     internal static class ArcSearch
     {
         /// <summary>Samples of the first, coarse pass over ln τ.</summary>
-        const int k_GridPoints = 32;
+        const int k_GridPoints = 20;
 
-        const int k_GoldenIterations = 30;
+        const int k_GoldenIterations = 24;
         const int k_RootIterations = 48;
 
         /// <summary>Relative accuracy of a constrained speed or apex height.</summary>

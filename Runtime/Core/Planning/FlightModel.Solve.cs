@@ -61,8 +61,9 @@ namespace Touchdown
             if (!TryAlong(aim, time, slope, target, across, up, ref w, ua, out float fa, out bool settled))
                 return false;
 
-            // Expand from the affine start until the along miss changes sign (it grows with the along speed).
-            float step = Math.Max(0.5f, 0.25f * Math.Abs(ua));
+            // Expand from the affine start until the along miss changes sign (it grows with the along speed); the first step
+            // is the affine model's (miss / slope, a little long so it usually crosses), then each one doubles.
+            float step = Math.Max(1e-4f, 1.25f * (float)(Math.Abs(fa) / slope));
             float ub = ua, fb = fa;
             for (int i = 0; i < k_MaxExpansions && Math.Sign(fb) == Math.Sign(fa) && fa != 0f; i++, step *= 2f)
             {

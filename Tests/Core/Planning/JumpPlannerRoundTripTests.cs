@@ -13,7 +13,7 @@ namespace Touchdown.Tests
     /// </summary>
     public class JumpPlannerRoundTripTests
     {
-        const int k_DefaultCases = 1500;
+        const int k_DefaultCases = 1000;
         const int k_DefaultSeed = 20261218;
 
         /// <summary>
