@@ -5,7 +5,7 @@ namespace Touchdown.Editor
 {
     // The LandingPredictor inspector: the default field list (tooltips and ranges stay on the fields), plus only what attributes
     // cannot say: setup warnings next to the field they concern, a read-only live readout in Play mode, and in the Scene view a
-    // handle that drags the editor-only preview launch velocity.
+    // handle that drags the editor-only preview launch velocity and one that drags the previewed jump's target.
     [CustomEditor(typeof(LandingPredictor)), CanEditMultipleObjects]
     internal sealed class LandingPredictorEditor : UnityEditor.Editor
     {
@@ -39,6 +39,7 @@ namespace Touchdown.Editor
         void OnSceneGUI()
         {
             PreviewVelocityHandle.Draw((LandingPredictor)target);
+            JumpTargetHandle.Draw((LandingPredictor)target);
         }
     }
 }

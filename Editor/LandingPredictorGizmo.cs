@@ -8,15 +8,10 @@ namespace Touchdown.Editor
     // untouched) into a reused static buffer and hands it to ArcGizmoPainter.
     //   Play mode, with a non-static Rigidbody2D: the live flight, from the body's position and velocity now.
     //   Edit mode, or no Rigidbody2D: the preview, from the transform's position with Preview Launch Velocity.
-    // Nothing allocates per repaint once warm: the buffer grows (rarely) when a predictor's step limit needs more points than
-    // ever before, and a label string is made the first time its text appears (LabelCache).
+    // Nothing allocates per repaint once warm: the shared buffer grows (rarely, GizmoArcBuffer), and a label string is made the
+    // first time its text appears (LabelCache).
     internal static class LandingPredictorGizmo
     {
-        const int k_InitialArcPoints = 512;
-        const int k_MaxArcPoints = 8192;   // caps the buffer (and the predictor's own path buffer, which grows to match)
-
-        static Vector3[] s_Arc = new Vector3[k_InitialArcPoints];
-
         [DrawGizmo(GizmoType.Selected | GizmoType.NonSelected | GizmoType.Pickable)]
         static void DrawLandingGizmo(LandingPredictor predictor, GizmoType gizmoType)
         {
@@ -34,31 +29,17 @@ namespace Touchdown.Editor
                 Physics2D.SyncTransforms(); // Edit mode has no simulation step to move dragged platforms into the physics world
 
             PredictionSettings settings = predictor.Settings;
-            EnsureCapacity(settings);
+            Vector3[] arc = GizmoArcBuffer.For(settings);
             Vector2 position = live ? body.position : (Vector2)predictor.transform.position;
             Vector2 velocity = live ? body.GetLinearVelocity() : predictor.PreviewLaunchVelocity;
-            predictor.TryPredictLanding(position, velocity, out LandingPrediction prediction, s_Arc, out int count);
+            predictor.TryPredictLanding(position, velocity, out LandingPrediction prediction, arc, out int count);
 
             float seconds = prediction.Status == LandingStatus.NoLanding ? SearchedSeconds(settings) : prediction.Time;
-            ArcGizmoPainter.Draw(prediction, s_Arc, count, seconds, predictor.transform.position, selected);
+            ArcGizmoPainter.Draw(prediction, arc, count, seconds, predictor.transform.position, selected);
         }
 
         // The window a no-landing search covered: EffectiveSteps whole steps, but never past MaxTime.
         static float SearchedSeconds(in PredictionSettings settings) =>
             Math.Min(settings.EffectiveSteps * settings.ActiveStep, settings.MaxTime);
-
-        // The path holds the launch, one point per step and the contact: EffectiveSteps + 2 points.
-        static void EnsureCapacity(in PredictionSettings settings)
-        {
-            if (settings.Validate() != SettingsProblem.None)
-                return;
-            int needed = Math.Min(settings.EffectiveSteps + 2, k_MaxArcPoints);
-            if (needed <= s_Arc.Length)
-                return;
-            int size = s_Arc.Length;
-            while (size < needed)
-                size *= 2;
-            s_Arc = new Vector3[Math.Min(size, k_MaxArcPoints)];
-        }
     }
 }

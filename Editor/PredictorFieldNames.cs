@@ -10,5 +10,6 @@ namespace Touchdown.Editor
         public const string GroundLayers = "m_GroundLayers";
         public const string CapsuleDirection = "m_CapsuleDirection";
         public const string PreviewLaunchVelocity = "m_PreviewLaunchVelocity";
+        public const string PreviewJumpTarget = "m_PreviewJumpTarget";
     }
 }

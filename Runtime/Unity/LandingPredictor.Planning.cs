@@ -6,6 +6,37 @@ namespace Touchdown
     // Jump planning: the inverse of a prediction, with the same probe, settings and physics scene. Allocation-free per call.
     public sealed partial class LandingPredictor
     {
+        static readonly Vector2 k_DefaultPreviewJumpTarget = new Vector2(4f, 0f);
+        const float k_DefaultPreviewJumpValue = 8f;
+
+        /// <summary>True when the Editor gizmo previews a jump plan to <see cref="PreviewJumpTarget"/>; nothing at runtime reads it.</summary>
+        public bool PreviewJump { get => m_PreviewJump; set => m_PreviewJump = value; }
+
+        /// <summary>The previewed jump's target relative to the body's position (world units); Editor gizmo only.</summary>
+        public Vector2 PreviewJumpTarget { get => m_PreviewJumpTarget; set => m_PreviewJumpTarget = value; }
+
+        /// <summary>The constraint of the previewed jump, from its serialized quantity, value and arc; Editor gizmo only.</summary>
+        public JumpConstraint PreviewJumpConstraint
+        {
+            get
+            {
+                switch (m_PreviewJumpFixed)
+                {
+                    case JumpConstraint.Quantity.Speed: return JumpConstraint.Speed(m_PreviewJumpValue, m_PreviewJumpHighArc);
+                    case JumpConstraint.Quantity.FlightTime: return JumpConstraint.FlightTime(m_PreviewJumpValue);
+                    case JumpConstraint.Quantity.ApexHeight: return JumpConstraint.ApexHeight(m_PreviewJumpValue);
+                    default: return JumpConstraint.MinimumSpeed();
+                }
+            }
+            set
+            {
+                m_PreviewJumpFixed = value.Fixed;
+                m_PreviewJumpValue = value.Value;
+                m_PreviewJumpHighArc = value.HighArc;
+                ClampSerializedValues();
+            }
+        }
+
         /// <summary>
         /// "With which velocity do I jump so that I first touch <paramref name="target"/>?" Plans from the Rigidbody2D's state now
         /// (its centre of mass, gravity scale and damping, <c>Physics2D.gravity</c>; its velocity is ignored) with this component's

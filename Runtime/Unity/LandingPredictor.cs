@@ -99,6 +99,24 @@ namespace Touchdown
         [SerializeField, Tooltip("Editor preview only: launch velocity (world units per second) the gizmo previews in Edit Mode, when the body is not moving. Never used at runtime.")]
         Vector2 m_PreviewLaunchVelocity = new Vector2(4f, 6f);
 
+        // Editor preview of a jump plan (serialized in every build for the same layout reason; only the Editor gizmo reads them).
+        [Header("Jump preview (Editor only)")]
+        [SerializeField, Tooltip("Editor preview only: while selected, the gizmo plans a jump to Preview Jump Target and draws it (the target handle is draggable in Edit Mode). Never used at runtime.")]
+        bool m_PreviewJump;
+
+        [SerializeField, Tooltip("Editor preview only: the point the planned jump should touch, relative to the body's position (world units).")]
+        Vector2 m_PreviewJumpTarget = k_DefaultPreviewJumpTarget;
+
+        [SerializeField, Tooltip("Editor preview only: what the previewed plan holds fixed. None plans the smallest launch speed.")]
+        JumpConstraint.Quantity m_PreviewJumpFixed;
+
+        [SerializeField, Tooltip("Editor preview only: the fixed launch speed (world units per second), flight time (seconds) or apex height (world units).")]
+        [Min(0f)]
+        float m_PreviewJumpValue = k_DefaultPreviewJumpValue;
+
+        [SerializeField, Tooltip("Editor preview only: with a fixed speed, plan the high arc.")]
+        bool m_PreviewJumpHighArc;
+
         void Reset() => RestoreDefaults();
 
         void OnValidate() => ClampSerializedValues();
@@ -132,6 +150,11 @@ namespace Touchdown
             m_UpdateMode = PredictionUpdateMode.EveryFixedUpdate;
             m_ImminentLeadTime = 0.15f;
             m_PreviewLaunchVelocity = new Vector2(4f, 6f);
+            m_PreviewJump = false;
+            m_PreviewJumpTarget = k_DefaultPreviewJumpTarget;
+            m_PreviewJumpFixed = JumpConstraint.Quantity.None;
+            m_PreviewJumpValue = k_DefaultPreviewJumpValue;
+            m_PreviewJumpHighArc = false;
         }
 
         // Inspector edits and script setters both end here: every value into its documented range, NaN to the default.
@@ -150,6 +173,7 @@ namespace Touchdown
             m_ProbeSize = new Vector2(Clamp(m_ProbeSize.x, 0f, k_MaxProbeExtent, 1f), Clamp(m_ProbeSize.y, 0f, k_MaxProbeExtent, 2f));
             m_MaxGroundAngle = Clamp(m_MaxGroundAngle, 0f, PredictionLimits.MaxGroundAngle, defaults.MaxGroundAngle);
             m_ImminentLeadTime = Clamp(m_ImminentLeadTime, 0f, PredictionLimits.MaxPredictionTime, 0.15f);
+            m_PreviewJumpValue = Clamp(m_PreviewJumpValue, 0f, PredictionLimits.MaxSpeed, k_DefaultPreviewJumpValue);
         }
 
         const float k_MaxProbeExtent = 1e4f; // world units; larger probes are a typo, not a character
