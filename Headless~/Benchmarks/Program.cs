@@ -7,7 +7,7 @@ namespace Touchdown.Benchmarks
 {
     /// <summary>
     /// Entry point. <c>bench</c> runs the BenchmarkDotNet suites (all of them unless a <c>--filter</c> is given);
-    /// <c>accuracy</c> and <c>casts</c> print deterministic markdown tables. See Documentation~/performance.md.
+    /// <c>accuracy</c>, <c>casts</c> and <c>plan</c> print markdown tables. See Documentation~/performance.md.
     /// </summary>
     public static class Program
     {
@@ -25,6 +25,10 @@ namespace Touchdown.Benchmarks
                     MachineInfo.Write(Console.Out);
                     AccuracyReport.Write(Console.Out);
                     return 0;
+                case "plan":
+                    MachineInfo.Write(Console.Out);
+                    PlanReport.Write(Console.Out);
+                    return 0;
                 case "casts":
                     MachineInfo.Write(Console.Out);
                     CastsReport.Write(Console.Out);
@@ -34,6 +38,7 @@ namespace Touchdown.Benchmarks
                     Console.WriteLine("  bench [--filter <glob>] [other BenchmarkDotNet options]   time and allocation (all suites by default)");
                     Console.WriteLine("  accuracy                                                   landing error tables (markdown)");
                     Console.WriteLine("  casts                                                      casts, scaling and allocation tables (markdown)");
+                    Console.WriteLine("  plan                                                       jump planner: casts, model runs, µs and bytes per plan (markdown)");
                     return mode == "help" || mode == "--help" ? 0 : 2;
             }
         }

@@ -23,7 +23,11 @@ namespace Touchdown
         /// <summary>Samples of the first, coarse pass over ln τ.</summary>
         const int k_GridPoints = 20;
 
-        const int k_GoldenIterations = 24;
+        /// <summary>Samples of a search around an earlier solution, and its half-width in ln τ (±20 % in time).</summary>
+        const int k_HintGridPoints = 5;
+        const double k_HintWindow = 0.2;
+
+        const int k_GoldenIterations = 16;
         const int k_RootIterations = 48;
 
         /// <summary>Relative accuracy of a constrained speed or apex height.</summary>
@@ -40,10 +44,14 @@ namespace Touchdown
 
         const double k_Golden = 0.6180339887498949; // (√5 − 1)/2
 
-        /// <summary>Finds the flight time and velocity that meet <paramref name="constraint"/> on the arc asked for.</summary>
+        /// <summary>
+        /// Finds the flight time and velocity that meet <paramref name="constraint"/> on the arc asked for. With a
+        /// <paramref name="hint"/> (the flight time of an earlier solve for a nearby aim, seconds; 0 for none) a narrow window
+        /// around it is searched first, then the whole range.
+        /// </summary>
         /// <returns>False when no velocity within the limits passes through <paramref name="aim"/> under the constraint.</returns>
         public static bool TrySolve(ref FlightModel model, in JumpConstraint constraint, bool highArc, Vector2 aim, float accuracy,
-            out Vector2 velocity, out double time)
+            double hint, out Vector2 velocity, out double time)
         {
             velocity = Vector2.Zero;
             time = 0.0;
@@ -60,12 +68,31 @@ namespace Touchdown
             if (!speed && model.Gravity.Magnitude == 0f)
                 return false; // no gravity, no apex
 
-            // Sample the measure on a grid in ln τ first: a straight shot above the speed limit, a lob beyond the window
-            // and an aim inside a jump of the path have no velocity (+∞), and the grid finds the valley between them.
-            Span<double> grid = stackalloc double[k_GridPoints];
-            double lo = Math.Log(earliest), hi = Math.Log(latest), spacing = (hi - lo) / (k_GridPoints - 1);
+            double lo = Math.Log(earliest), hi = Math.Log(latest);
+            if (hint > 0.0)
+            {
+                double around = Math.Log(hint);
+                double from = Math.Max(lo, around - k_HintWindow), to = Math.Min(hi, around + k_HintWindow);
+                if (to > from && TrySearch(ref model, constraint, speed, highArc, aim, accuracy, from, to, k_HintGridPoints, true, out velocity, out time))
+                    return true;
+            }
+            return TrySearch(ref model, constraint, speed, highArc, aim, accuracy, lo, hi, k_GridPoints, false, out velocity, out time);
+        }
+
+        /// <summary>
+        /// One search over [lo, hi] in ln τ. Sampling the measure on a grid first: a straight shot above the speed limit, a
+        /// lob beyond the window and an aim inside a jump of the path have no velocity (+∞), and the grid finds the valley
+        /// between them. A <paramref name="local"/> search fails when the minimum it needs lies on its edge.
+        /// </summary>
+        static bool TrySearch(ref FlightModel model, in JumpConstraint constraint, bool speed, bool highArc, Vector2 aim, float accuracy,
+            double lo, double hi, int points, bool local, out Vector2 velocity, out double time)
+        {
+            velocity = Vector2.Zero;
+            time = 0.0;
+            Span<double> grid = stackalloc double[points];
+            double spacing = (hi - lo) / (points - 1);
             int best = -1;
-            for (int k = 0; k < k_GridPoints; k++)
+            for (int k = 0; k < points; k++)
             {
                 grid[k] = Sanitize(Measure(ref model, speed, aim, accuracy, lo + k * spacing, out _));
                 if (!double.IsPositiveInfinity(grid[k]) && (best < 0 || grid[k] < grid[best]))
@@ -74,12 +101,15 @@ namespace Touchdown
             if (best < 0)
                 return false;
             double least = Minimum(ref model, speed, aim, accuracy,
-                lo + Math.Max(0, best - 1) * spacing, lo + Math.Min(k_GridPoints - 1, best + 1) * spacing, out double atLeast);
+                lo + Math.Max(0, best - 1) * spacing, lo + Math.Min(points - 1, best + 1) * spacing, out double atLeast);
             if (!(least <= grid[best]))
             {
                 least = grid[best];
                 atLeast = lo + best * spacing;
             }
+
+            if (local && constraint.Fixed == JumpConstraint.Quantity.None && (best == 0 || best == points - 1))
+                return false; // the smallest speed lies outside the window
 
             double root = atLeast;
             if (constraint.Fixed != JumpConstraint.Quantity.None)

@@ -90,13 +90,15 @@ namespace Touchdown
         {
             JumpPlan plan = JumpPlan.Without(JumpPlanStatus.Unreachable);
             Vector2 aim = target;
+            double hint = 0.0; // each correction moves the aim a little: search near the last flight time first
             float lastError = float.PositiveInfinity;
             bool timed = constraint.Fixed == JumpConstraint.Quantity.FlightTime;
             for (int attempt = 0; attempt < MaxPredictionsPerArc; attempt++)
             {
                 float accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
-                if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, out Vector2 velocity, out double time))
+                if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, hint, out Vector2 velocity, out double time))
                     return plan;
+                hint = time;
 
                 LandingResult landing = LandingSolver.Predict(model.With(velocity), settings, ref caster);
                 casts += landing.CastCount;
