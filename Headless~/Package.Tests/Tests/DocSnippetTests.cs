@@ -37,6 +37,12 @@ namespace Touchdown.PackageTests
         }
 
         [Test]
+        public void JumpPlannerAiJump_IsTheCompileCheckedSnippet()
+        {
+            Assert.That(FirstCSharpBlock("Documentation~/jump-planner.md"), Is.EqualTo(Snippet("JumpPlannerAiJump.cs")));
+        }
+
+        [Test]
         public void LandingPredictorQuickStart_IsTheCompileCheckedSnippet()
         {
             Assert.That(FirstCSharpBlock("Documentation~/landing-predictor.md"), Is.EqualTo(Snippet("LandingPredictorQuickStart.cs")));
