@@ -103,6 +103,21 @@ namespace Touchdown.Tests
             Assert.That(plan.Velocity.Length(), Is.EqualTo(4f).Within(1e-3));
         }
 
+        [TestCase(MotionModel.Paper, TestName = "PaperModel_SpeedFixed_LandsWithinTolerance")]
+        [TestCase(MotionModel.Analytic, TestName = "AnalyticModel_SpeedFixed_LandsWithinTolerance")]
+        public void OtherModels_SpeedFixed_LandWithinTolerance(MotionModel model)
+        {
+            var caster = GroundWithWall(0f, out _);
+            var settings = PredictionSettings.Default;
+            settings.Model = model;
+            settings.TimeStep = 0.05f; // the paper's chords sag up to |g|·Δt²/8 = 3 mm below the curve: the aim corrections absorb it
+            JumpPlan plan = Plan(ref caster, JumpConstraint.Speed(9f, true), settings: settings);
+            Assert.That(plan.Status, Is.EqualTo(JumpPlanStatus.Found));
+            LandingResult replay = LandingSolver.Predict(new LaunchState(k_Launch, plan.Velocity, k_Gravity), settings, ref caster);
+            Assert.That(Vector2.Distance(replay.Point, k_Target), Is.LessThanOrEqualTo(JumpPlanner.DefaultTolerance));
+            Assert.That(plan.Velocity.Length(), Is.EqualTo(9f).Within(1e-3));
+        }
+
         static IEnumerable<TestCaseData> InvalidCases()
         {
             var nan = new Vector2(float.NaN, 0f);
