@@ -26,7 +26,8 @@ namespace Touchdown
         /// No velocity within the limits reaches the target under the constraint: the speed is below the smallest that reaches
         /// it, the flight time is outside the searched window, the apex is below the target (or there is no gravity to have
         /// one), the flight would exceed the speed cap or the prediction window, the target has no surface there for the body to
-        /// touch (it passes through the point), or the iteration budget ran out. When an arc through the target was tried,
+        /// touch (it passes through the point), the corrections of the aim for the probe's extent were still closing in when
+        /// <see cref="JumpPlanner.MaxPredictionsPerArc"/> ran out, or the iteration budget ran out. When an arc through the target was tried,
         /// <see cref="JumpPlan.Velocity"/> and <see cref="JumpPlan.Landing"/> describe it; otherwise they are zero.
         /// </summary>
         Unreachable = 3,

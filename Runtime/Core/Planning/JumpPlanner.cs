@@ -82,7 +82,8 @@ namespace Touchdown
         /// point P and body position C give the probe's offset C − P, so the second aims at target + (C − P), which lands
         /// exactly on a flat surface; later ones move the aim by the remaining miss. A contact before the path reaches the aim
         /// that these corrections do not pull onto the target is something else touched first: <see cref="JumpPlanStatus.Blocked"/>.
-        /// A path that passes the aim without touching means there is nothing to land on there: <see cref="JumpPlanStatus.Unreachable"/>.
+        /// A path that passes the aim without touching means there is nothing to land on there, and corrections still closing in
+        /// when the predictions run out did not come within the tolerance: both <see cref="JumpPlanStatus.Unreachable"/>.
         /// </summary>
         static JumpPlan PlanArc<TCaster>(ref FlightModel model, in JumpConstraint constraint, bool high, Vector2 target, float tolerance,
             in PredictionSettings settings, ref TCaster caster, ref int casts)
@@ -123,7 +124,8 @@ namespace Touchdown
                 aim = attempt == 0 || timed ? target + (landing.BodyPosition - landing.Point) : aim + (target - landing.Point);
                 lastError = error;
             }
-            return plan;
+            // Still closing in when the predictions ran out: not blocked, only not within the tolerance.
+            return new JumpPlan(JumpPlanStatus.Unreachable, plan.Velocity, plan.Landing, high, plan.Miss, 0, 0);
         }
 
         /// <summary>A few float steps at the aim's magnitude: the model cannot place a path more finely than that.</summary>
