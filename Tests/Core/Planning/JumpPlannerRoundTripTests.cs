@@ -54,7 +54,7 @@ namespace Touchdown.Tests
             int seed = EnvInt("TOUCHDOWN_PLANNER_SEED", k_DefaultSeed);
             int cases = EnvInt("TOUCHDOWN_PLANNER_CASES", k_DefaultCases);
             var random = new Random(seed);
-            int tried = 0, found = 0, iterations = 0, casts = 0;
+            int tried = 0, found = 0, iterations = 0, casts = 0, mostIterations = 0;
             string firstFailure = null;
 
             while (tried < cases)
@@ -84,6 +84,7 @@ namespace Touchdown.Tests
 
                 JumpPlan plan = JumpPlanner.Plan(launch, target, constraint, settings, ref caster);
                 iterations += plan.Iterations;
+                mostIterations = Math.Max(mostIterations, plan.Iterations);
                 casts += plan.Casts;
                 string context = $"seed {seed} case {tried}: {kind} {constraint.Value} model {settings.Model} probe {caster.Probe.Kind} " +
                     $"launch {launch.Position} truth {truth} target {target} → {plan.Status} v {plan.Velocity} miss {plan.Miss}";
@@ -107,7 +108,7 @@ namespace Touchdown.Tests
                     Assert.That(PlanningLevel.Apex(plan.Velocity, settings, launch), Is.EqualTo(apex).Within(1e-3 * Math.Max(1, apex)), context);
             }
 
-            TestContext.WriteLine($"seed {seed}: {found}/{tried} found, {(double)iterations / tried:F0} model runs and {(double)casts / tried:F1} casts per plan");
+            TestContext.WriteLine($"seed {seed}: {found}/{tried} found, {(double)iterations / tried:F0} model runs (at most {mostIterations}) and {(double)casts / tried:F1} casts per plan");
             Assert.That(found, Is.GreaterThanOrEqualTo(k_RequiredFound * tried), firstFailure);
         }
     }
