@@ -34,10 +34,10 @@ namespace Touchdown
         /// Most predictions per arc: the first aims at the target, later ones correct the aim for the probe's extent
         /// (casts per plan are therefore at most 2 × this × <see cref="PredictionLimits.MaxCasts(int)"/> of the effective steps).
         /// </summary>
-        public const int MaxPredictionsPerArc = 5;
+        public const int MaxPredictionsPerArc = 6;
 
-        /// <summary>A correction must at least halve the miss, or the arc counts as touching something else first.</summary>
-        const float k_Shrink = 0.5f;
+        /// <summary>A correction must cut the miss to this fraction of the one before, or the arc counts as touching something else first.</summary>
+        const float k_Shrink = 0.8f;
 
         /// <summary>The model is solved to this fraction of the tolerance, so the prediction's own error decides.</summary>
         const float k_SolveFraction = 0.01f;

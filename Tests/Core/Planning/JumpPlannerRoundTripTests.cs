@@ -17,11 +17,11 @@ namespace Touchdown.Tests
         const int k_DefaultSeed = 20261218;
 
         /// <summary>
-        /// Share of round trips that must be found: 1422 of 1500 with the default seed. The others end Blocked or Unreachable,
+        /// Share of round trips that must be found: 967 of 1000 with the default seed (964 with seed 7). The others end Blocked or Unreachable,
         /// never with a wrong answer: the planner took another root that is blocked, or the aim fell in a jump of the fixed-step
         /// path (rise ≠ fall multipliers switch at a step), or a corrected aim left the window (see the planner docs).
         /// </summary>
-        const double k_RequiredFound = 0.93;
+        const double k_RequiredFound = 0.95;
 
         enum Kind { Speed, Time, Apex }
 
