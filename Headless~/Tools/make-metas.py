@@ -10,12 +10,13 @@ and folder it imports needs one with a unique GUID. Run this after adding files,
 
 Unity imports every visible entry of the package root and everything visible below it (visible =
 not starting with '.' nor ending with '~'), plus everything inside Samples~/<sample>/, which is
-copied into Assets with its metas when the sample is imported. Headless~/Package.Tests checks the
-same rule independently in C#.
+copied into Assets with its metas when the sample is imported. Untracked files that git ignores
+(pictures drawn by the headless CLI, build output) are skipped: a clone never holds them.
+Headless~/Package.Tests checks the same rule independently in C#.
 
 GUIDs are random (uuid4) once, then stable because the .meta is committed.
 """
-import os, sys, uuid
+import os, subprocess, sys, uuid
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
@@ -37,11 +38,33 @@ def skipped(name):
     return name.startswith(".") or name.endswith("~")
 
 
+def git_ignored():
+    """Untracked paths git ignores (folders end with '/'): a clone never holds them, so Unity never imports them."""
+    try:
+        out = subprocess.run(["git", "ls-files", "-z", "--others", "--ignored", "--exclude-standard", "--directory"],
+                             cwd=ROOT, capture_output=True, check=True,
+                             env=dict(os.environ, GIT_CEILING_DIRECTORIES=os.path.dirname(ROOT))).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return set()
+    return {p for p in out.decode("utf-8", "replace").split("\0") if p}
+
+
+IGNORED = None
+
+
+def ignored(rel):
+    global IGNORED
+    if IGNORED is None:
+        IGNORED = git_ignored()
+    rel = rel.replace(os.sep, "/")
+    return rel in IGNORED or rel + "/" in IGNORED or any(p.endswith("/") and rel.startswith(p) for p in IGNORED)
+
+
 def wanted():
     """Yields every path (relative to ROOT) that Unity imports and therefore needs a .meta."""
     roots = []
     for name in sorted(os.listdir(ROOT)):
-        if skipped(name) or name.endswith(".meta"):
+        if skipped(name) or name.endswith(".meta") or ignored(name):
             continue
         yield name
         if os.path.isdir(os.path.join(ROOT, name)):
@@ -54,12 +77,12 @@ def wanted():
                 roots.append(os.path.join("Samples~", s))
     for r in roots:
         for dirpath, dirnames, filenames in os.walk(os.path.join(ROOT, r)):
-            dirnames[:] = sorted(d for d in dirnames if not skipped(d))
             rel = os.path.relpath(dirpath, ROOT)
+            dirnames[:] = sorted(d for d in dirnames if not skipped(d) and not ignored(os.path.join(rel, d)))
             for d in dirnames:
                 yield os.path.join(rel, d)
             for f in sorted(filenames):
-                if f.endswith(".meta") or skipped(f):
+                if f.endswith(".meta") or skipped(f) or ignored(os.path.join(rel, f)):
                     continue
                 yield os.path.join(rel, f)
 
@@ -109,6 +132,8 @@ def main():
     wanted_set = set(wanted_list)
     problems = []
     for meta in existing_metas():
+        if ignored(meta):
+            continue
         asset = meta[: -len(".meta")]
         full = os.path.join(ROOT, asset)
         sample_folder = os.path.dirname(asset) == "Samples~" and os.path.isdir(full)

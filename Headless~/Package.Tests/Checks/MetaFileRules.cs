@@ -11,7 +11,8 @@ namespace Touchdown.PackageTests
     /// every visible entry at the root and below its visible folders, and everything inside
     /// Samples~/&lt;sample&gt;/ (copied into Assets with its metas on import). Visible = not starting
     /// with '.' and not ending with '~'. Each meta holds one lowercase 32-hex GUID, unique in the
-    /// package, and no meta may outlive its asset. Written independently of Headless~/Tools/make-metas.py.
+    /// package, and no meta may outlive its asset. Untracked files git ignores are skipped (<see cref="GitIgnored"/>): a clone
+    /// never holds them. Written independently of Headless~/Tools/make-metas.py.
     /// </summary>
     public static class MetaFileRules
     {
@@ -23,7 +24,8 @@ namespace Touchdown.PackageTests
         public static List<string> Check(string root)
         {
             var problems = new List<string>();
-            var imported = ImportedAssets(root);
+            GitIgnored ignored = GitIgnored.In(root);
+            var imported = ImportedAssets(root, ignored);
             var guids = new Dictionary<string, string>(StringComparer.Ordinal);
             foreach (string asset in imported)
             {
@@ -54,6 +56,8 @@ namespace Touchdown.PackageTests
             var wanted = new HashSet<string>(imported, StringComparer.Ordinal);
             foreach (string meta in CandidateMetas(root))
             {
+                if (ignored.Contains(meta))
+                    continue;
                 string asset = meta.Substring(0, meta.Length - ".meta".Length);
                 string full = Path.Combine(root, asset);
                 if (wanted.Contains(asset) || IsSampleFolder(asset, full))
@@ -67,17 +71,19 @@ namespace Touchdown.PackageTests
         }
 
         /// <summary>Every path (relative, '/'-separated, sorted) that Unity imports from the package at <paramref name="root"/>.</summary>
-        public static List<string> ImportedAssets(string root)
+        public static List<string> ImportedAssets(string root) => ImportedAssets(root, GitIgnored.In(root));
+
+        static List<string> ImportedAssets(string root, GitIgnored ignored)
         {
             var result = new List<string>();
             foreach (string entry in Entries(root))
             {
                 string name = Path.GetFileName(entry);
-                if (RepoFiles.IsHidden(name) || name.EndsWith(".meta", StringComparison.Ordinal))
+                if (RepoFiles.IsHidden(name) || name.EndsWith(".meta", StringComparison.Ordinal) || ignored.Contains(name))
                     continue;
                 result.Add(name);
                 if (Directory.Exists(entry))
-                    AddVisibleBelow(root, entry, result);
+                    AddVisibleBelow(root, entry, result, ignored);
             }
             string samples = Path.Combine(root, "Samples~");
             if (Directory.Exists(samples))
@@ -85,23 +91,24 @@ namespace Touchdown.PackageTests
                 foreach (string sample in Entries(samples))
                 {
                     if (Directory.Exists(sample) && !RepoFiles.IsHidden(Path.GetFileName(sample)))
-                        AddVisibleBelow(root, sample, result);
+                        AddVisibleBelow(root, sample, result, ignored);
                 }
             }
             result.Sort(StringComparer.Ordinal);
             return result;
         }
 
-        static void AddVisibleBelow(string root, string dir, List<string> result)
+        static void AddVisibleBelow(string root, string dir, List<string> result, GitIgnored ignored)
         {
             foreach (string entry in Entries(dir))
             {
                 string name = Path.GetFileName(entry);
-                if (RepoFiles.IsHidden(name) || name.EndsWith(".meta", StringComparison.Ordinal))
+                string relative = RepoFiles.Relative(root, entry);
+                if (RepoFiles.IsHidden(name) || name.EndsWith(".meta", StringComparison.Ordinal) || ignored.Contains(relative))
                     continue;
-                result.Add(RepoFiles.Relative(root, entry));
+                result.Add(relative);
                 if (Directory.Exists(entry))
-                    AddVisibleBelow(root, entry, result);
+                    AddVisibleBelow(root, entry, result, ignored);
             }
         }
 

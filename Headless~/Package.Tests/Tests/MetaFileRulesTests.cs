@@ -58,6 +58,44 @@ namespace Touchdown.PackageTests
         }
 
         [Test]
+        public void Check_GitIgnoredPictureWithoutMeta_ReportsNothing()
+        {
+            using (FixtureTree t = GoodPackage.Create())
+            {
+                t.Write(".gitignore", "/*.svg\n/*.png\n").Write("landing.svg", "<svg/>").Write("Runtime/Core/bin/x.dll", "");
+                t.Write("Runtime/.gitignore", "bin/\n");
+                Git(t.Root, "init", "--quiet");
+
+                Assert.That(MetaFileRules.Check(t.Root), Is.Empty);
+                Assert.That(MetaFileRules.ImportedAssets(t.Root), Has.No.Member("landing.svg").And.No.Member("Runtime/Core/bin"));
+            }
+        }
+
+        [Test]
+        public void Check_UntrackedPictureNotIgnored_ReportsMissing()
+        {
+            using (FixtureTree t = GoodPackage.Create())
+            {
+                t.Write("landing.svg", "<svg/>");
+                Git(t.Root, "init", "--quiet");
+
+                Assert.That(MetaFileRules.Check(t.Root), Has.Some.Contains("missing landing.svg.meta"));
+            }
+        }
+
+        static void Git(string root, params string[] args)
+        {
+            var start = new System.Diagnostics.ProcessStartInfo("git") { WorkingDirectory = root, UseShellExecute = false };
+            foreach (string arg in args)
+                start.ArgumentList.Add(arg);
+            using (var git = System.Diagnostics.Process.Start(start))
+            {
+                git.WaitForExit();
+                Assert.That(git.ExitCode, Is.EqualTo(0), "git " + string.Join(" ", args));
+            }
+        }
+
+        [Test]
         public void ImportedAssets_GoodPackage_ListsExactlyTheVisibleEntries()
         {
             var expected = new List<string>
