@@ -10,10 +10,12 @@ namespace Touchdown.Cli.Tests
     {
         static IEnumerable<TestCaseData> FileCases()
         {
-            yield return new TestCaseData("{\"scenarios\": [", "malformed JSON at line 1").SetName("Predict_TruncatedJson_MalformedJson");
-            yield return new TestCaseData("{\"scenarios\": [{\"name\": NaN}]}", "malformed JSON at line 1").SetName("Predict_NaNLiteral_MalformedJson");
-            yield return new TestCaseData("{\"scenarios\": [{}],}", "malformed JSON").SetName("Predict_TrailingComma_MalformedJson");
-            yield return new TestCaseData("", "malformed JSON").SetName("Predict_EmptyFile_MalformedJson");
+            yield return new TestCaseData("{\"scenarios\": [", "malformed JSON at line 1, column 16: the JSON ends before it is complete").SetName("Predict_TruncatedJson_EndsEarly");
+            yield return new TestCaseData("{\"scenarios\": [{\"name\": NaN}]}", "malformed JSON at line 1, column 25: 'N' is an invalid start of a value").SetName("Predict_NaNLiteral_MalformedJson");
+            yield return new TestCaseData("{\"scenarios\": [{}],\n}", "malformed JSON at line 2, column 1: a comma before a closing } or ] (JSON allows no trailing comma)").SetName("Predict_TrailingComma_SaysTrailingComma");
+            yield return new TestCaseData("", "the file is empty").SetName("Predict_EmptyFile_SaysEmpty");
+            yield return new TestCaseData(" \r\n\t", "the file is empty").SetName("Predict_BlankFile_SaysEmpty");
+            yield return new TestCaseData("// only a comment", "the file holds no JSON value").SetName("Predict_OnlyComment_SaysNoValue");
         }
 
         [TestCaseSource(nameof(FileCases))]
@@ -26,26 +28,31 @@ namespace Touchdown.Cli.Tests
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
             Assert.That(run.ErrorLines[0], Does.StartWith(file + ": " + expected));
+            Assert.That(run.Stderr, Does.Not.Contain("isFinalBlock").And.Not.Contain("reader options").And.Not.Contain("LineNumber"));
             Assert.That(run.Stdout, Is.Empty, "nothing to report when the file does not parse");
         }
 
         static IEnumerable<TestCaseData> ShapeCases()
         {
-            yield return new TestCaseData("[]", "$: expected a scenario file").SetName("Predict_RootIsArray_PathIsRoot");
+            yield return new TestCaseData("[]", "expected a scenario file {\"scenarios\": [...]}, got an array").SetName("Predict_RootIsArray_SaysWhatIsExpected");
             yield return new TestCaseData("{}", "scenarios: missing required field").SetName("Predict_NoScenariosField_Missing");
             yield return new TestCaseData("{\"scenarios\": []}", "scenarios: expected at least one scenario").SetName("Predict_EmptyScenarios_Rejected");
             yield return new TestCaseData("{\"scenarios\": {}}", "scenarios: expected an array of scenarios, got an object").SetName("Predict_ScenariosIsObject_WrongType");
-            yield return new TestCaseData("{\"scenarios\": [], \"extra\": 1}", "extra: unknown field").SetName("Predict_UnknownRootField_Rejected");
+            yield return new TestCaseData("{\"extra\": 1, \"scenarios\": []}", "extra: unknown field").SetName("Predict_UnknownRootField_Rejected");
+            yield return new TestCaseData("{\"description\": \"a\", \"description\": \"b\", \"scenarios\": []}", "description: duplicate field").SetName("Predict_DuplicateRootField_Rejected");
+            yield return new TestCaseData("{\"$schema\": 3, \"scenarios\": []}", "$schema: expected a string, got the number 3").SetName("Predict_SchemaNotAString_Rejected");
         }
 
         [TestCaseSource(nameof(ShapeCases))]
-        public void Predict_FileHasNoScenarioList_ExitTwoWithPath(string text, string expectedStart)
+        public void Predict_FileHasNoScenarioList_ExitTwoNamingFileAndPath(string text, string expectedStart)
         {
-            CliRun run = CliRun.Of("predict", TempFiles.Write(text));
+            string file = TempFiles.Write(text);
+
+            CliRun run = CliRun.Of("predict", file);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith(expectedStart));
+            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": " + expectedStart));
         }
 
         [Test]
@@ -74,7 +81,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Is.EqualTo("scenarios[1].body.velocity[1]: expected a finite number, got a string \"six\" (scenario \"broken\")"));
+            Assert.That(run.ErrorLines[0], Is.EqualTo(file + ": scenarios[1].body.velocity[1]: expected a number, got a string \"six\" (scenario \"broken\")"));
             JsonElement results = run.Json.GetProperty("results");
             Assert.That(results.GetArrayLength(), Is.EqualTo(3));
             Assert.That(results[0].GetProperty("name").GetString(), Is.EqualTo("first"));
@@ -98,8 +105,8 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(2), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith("scenarios[0].terrain[1].type: unknown terrain type \"hexagon\""));
-            Assert.That(run.ErrorLines[1], Does.StartWith("scenarios[1].predictor: missing required field"));
+            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": scenarios[0].terrain[1].type: unknown terrain type \"hexagon\""));
+            Assert.That(run.ErrorLines[1], Does.StartWith(file + ": scenarios[1].predictor: missing required field"));
         }
 
         [Test]
@@ -114,7 +121,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith("scenarios[1].terrain[2].radius: expected a positive number"));
+            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": scenarios[1].terrain[2].radius: expected a positive number"));
             string svg = File.ReadAllText(output);
             Assert.That(svg, Does.Contain(">base</text>"));
             Assert.That(svg, Does.Contain("rejected:"));
@@ -146,19 +153,6 @@ namespace Touchdown.Cli.Tests
         }
 
         [Test]
-        public void Draw_PngWithoutRsvgConvert_ExitTwoSaysWhatToInstall()
-        {
-            string output = TempFiles.NewPath(".png");
-
-            CliRun run = CliRun.OfWithPath(TempFiles.NewPath(""), "draw", "--out", output);
-
-            Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Has.Length.EqualTo(1));
-            Assert.That(run.ErrorLines[0], Does.Contain("rsvg-convert").And.Contain("librsvg2-bin"));
-            Assert.That(File.Exists(output), Is.False);
-        }
-
-        [Test]
         public void Draw_UnwritableOutput_ExitTwo()
         {
             string output = Path.Combine(TempFiles.NewPath(""), "missing-folder", "out.svg");
@@ -167,7 +161,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1));
-            Assert.That(run.ErrorLines[0], Does.StartWith("--out " + output + ": cannot write the file"));
+            Assert.That(run.ErrorLines[0], Is.EqualTo("--out " + output + ": cannot write the file (no such folder)"));
         }
     }
 }

@@ -11,14 +11,14 @@ namespace Touchdown.Cli.Tests
         public string Stdout;
         public string Stderr;
 
-        public static CliRun Of(params string[] args) => OfWithPath(Environment.GetEnvironmentVariable("PATH"), args);
+        public static CliRun Of(params string[] args) => WithInput(Array.Empty<byte>(), args);
 
-        /// <summary>Runs with an explicit PATH for the rsvg-convert lookup.</summary>
-        public static CliRun OfWithPath(string searchPath, params string[] args)
+        /// <summary>Runs with <paramref name="stdin"/> as standard input.</summary>
+        public static CliRun WithInput(byte[] stdin, params string[] args)
         {
             var stdout = new StringWriter();
             var stderr = new StringWriter();
-            int code = Program.Run(args, stdout, stderr, searchPath);
+            int code = Program.Run(args, new MemoryStream(stdin), stdout, stderr);
             return new CliRun { ExitCode = code, Stdout = stdout.ToString(), Stderr = stderr.ToString() };
         }
 

@@ -79,17 +79,15 @@ namespace Touchdown.Cli.Tests
         }
 
         [Test]
-        public void Draw_PngOutput_WritesPngThroughRsvgConvert()
+        public void Draw_PngOutput_PictureOfTheSvgWithoutAnExternalProgram()
         {
-            if (Rasterizer.Find(Environment.GetEnvironmentVariable("PATH")) == null)
-                Assert.Ignore("rsvg-convert is not installed (apt-get install librsvg2-bin); PNG output cannot be checked here");
-            string output = TempFiles.NewPath(".png");
+            string output = TempFiles.NewPath(".PNG");
 
             CliRun run = CliRun.Of("draw", "--out", output);
 
             Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
-            byte[] bytes = File.ReadAllBytes(output);
-            Assert.That(bytes.Take(8).ToArray(), Is.EqualTo(new byte[] { 0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A }), "PNG signature");
+            Assert.That(run.Stdout, Does.Contain(output + ": drew 1 scenario"));
+            PngCheck.MatchesSvg(output, CliRun.Of("draw").Stdout);
         }
 
         [Test]

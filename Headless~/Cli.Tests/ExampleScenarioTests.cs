@@ -110,10 +110,7 @@ namespace Touchdown.Cli.Tests
         static JsonElement Predict(Flight f, string model)
         {
             JsonElement r = CliRunOk("predict", TempFiles.Example(f.File), "--model", model).Result(f.Name);
-            string status = r.GetProperty("status").GetString();
-            if (status == "unsupported-probe")
-                Assert.Ignore("the reference casters report unsupported-probe for this body shape (allowed by the issue; never a wrong answer)");
-            Assert.That(status, Is.EqualTo("landed"));
+            Assert.That(r.GetProperty("status").GetString(), Is.EqualTo("landed"));
             Assert.That(r.GetProperty("hit").GetBoolean(), Is.True);
             Assert.That(r.GetProperty("model").GetString(), Is.EqualTo(model));
             Assert.That(r.GetProperty("surface").GetString(), Is.EqualTo(f.Surface));

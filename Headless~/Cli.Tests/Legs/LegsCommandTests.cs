@@ -55,17 +55,14 @@ namespace Touchdown.Cli.Tests
         }
 
         [Test]
-        public void Legs_PngOutput_WritesPng()
+        public void Legs_PngOutput_PictureOfTheSvg()
         {
-            if (Rasterizer.Find(Environment.GetEnvironmentVariable("PATH")) == null)
-                Assert.Ignore("rsvg-convert is not installed (apt-get install librsvg2-bin); PNG output cannot be checked here");
             string output = TempFiles.NewPath(".png");
 
             CliRun run = CliRun.Of("legs", "--out", output);
 
             Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
-            byte[] bytes = File.ReadAllBytes(output);
-            Assert.That(bytes.Take(8).ToArray(), Is.EqualTo(new byte[] { 0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A }), "PNG signature");
+            PngCheck.MatchesSvg(output, CliRun.Of("legs").Stdout);
         }
 
         [Test]

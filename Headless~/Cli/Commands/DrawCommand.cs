@@ -1,23 +1,18 @@
-using System;
 using System.Collections.Generic;
-using System.IO;
 
 namespace Touchdown.Cli
 {
     /// <summary><c>draw</c>: runs all three models on every scenario and draws them, one panel per scenario.</summary>
     internal static class DrawCommand
     {
-        public static int Execute(string file, string output, RunOptions options, TextWriter stdout, TextWriter stderr, string searchPath)
+        public static int Execute(string file, string output, RunOptions options, CliStreams io)
         {
-            bool png = output != null && output.EndsWith(".png", StringComparison.OrdinalIgnoreCase);
-            string rasterizer = png ? Rasterizer.Find(searchPath) : null;
-            if (png && rasterizer == null)
-                throw new InputException("--out " + output, "PNG output needs rsvg-convert on PATH (Debian/Ubuntu: apt-get install librsvg2-bin); "
-                    + "write an .svg file instead");
-            List<ScenarioEntry> entries = ScenarioSource.Load(file);
-            var panels = new List<ScenePanel>(entries.Count);
+            FigureOutput.Check(output);
+            ScenarioFile scenarios = ScenarioSource.Open(file, io.Stdin, DemoScene.Json, ScenarioSource.DemoName);
+            FigureOutput.CheckCount(scenarios);
+            var panels = new List<ScenePanel>(scenarios.Count);
             bool rejected = false;
-            foreach (ScenarioEntry entry in entries)
+            foreach (ScenarioEntry entry in scenarios.Entries())
             {
                 var panel = new ScenePanel { Entry = entry };
                 if (entry.IsValid)
@@ -27,13 +22,13 @@ namespace Touchdown.Cli
                 }
                 else
                 {
-                    stderr.WriteLine(entry.Error);
+                    io.Stderr.WriteLine(InputException.OneLine(scenarios.Source) + ": " + entry.Error);
                     rejected = true;
                 }
                 panels.Add(panel);
             }
-            string svg = FigureWriter.Render(panels, file ?? ScenarioSource.DemoName);
-            FigureOutput.Write(svg, output, png ? rasterizer : null, panels.Count, stdout);
+            string svg = FigureWriter.Render(panels, scenarios.Source);
+            FigureOutput.Write(svg, output, panels.Count, io.Stdout);
             return rejected ? Program.ExitBadInput : Program.ExitOk;
         }
     }

@@ -1,41 +1,80 @@
 using System;
 using System.IO;
+using System.Text;
 
 namespace Touchdown.Cli
 {
-    /// <summary>Where a drawn figure goes: stdout, an SVG file, or a PNG through the rasterizer; shared by draw and legs.</summary>
+    /// <summary>Where a drawn figure goes: stdout, an SVG file or a PNG file; shared by draw and legs.</summary>
     internal static class FigureOutput
     {
+        /// <summary>Most scenarios drawn in one figure: each is a panel about 820 × 556 px.</summary>
+        public const int MaxScenarios = 100;
+
+        /// <summary>
+        /// Checks <c>--out</c> before any work is done: null (stdout) or a file name ending in .svg or .png that is not a folder.
+        /// Returns true when the figure is to be a PNG.
+        /// </summary>
+        public static bool Check(string output)
+        {
+            if (output == null) return false;
+            string at = "--out " + output;
+            if (output.Length == 0)
+                throw new InputException("--out", "the file name is empty (give one ending in .svg or .png, or leave --out out for SVG on stdout)");
+            if (Directory.Exists(output) || output.EndsWith("/", StringComparison.Ordinal) || output.EndsWith("\\", StringComparison.Ordinal))
+                throw new InputException(at, "is a folder; give a file name ending in .svg or .png");
+            string extension = Path.GetExtension(output).ToLowerInvariant();
+            if (extension == ".png") return true;
+            if (extension == ".svg") return false;
+            throw new InputException(at, (extension.Length == 0 ? "has no extension" : "unknown picture type \"" + extension + "\"")
+                + " (expected a file name ending in .svg or .png)");
+        }
+
+        /// <summary>Refuses to draw more than <see cref="MaxScenarios"/> scenarios in one figure.</summary>
+        public static void CheckCount(ScenarioFile file)
+        {
+            if (file.Count > MaxScenarios)
+                throw new InputException(file.Source, "holds " + file.Count + " scenarios; a figure shows at most " + MaxScenarios
+                    + " (split the file, or use predict, which reads any number)");
+        }
+
         /// <summary>Writes <paramref name="svg"/> and, for a file, one confirmation line on <paramref name="stdout"/>.</summary>
         /// <param name="svg">The figure.</param>
-        /// <param name="output">The file, or null for stdout.</param>
-        /// <param name="rasterizer">The rasterizer to use when a PNG is wanted, else null.</param>
+        /// <param name="output">The file (checked by <see cref="Check"/>), or null for stdout.</param>
         /// <param name="count">Scenarios drawn, for the confirmation line.</param>
         /// <param name="stdout">Standard output.</param>
-        public static void Write(string svg, string output, string rasterizer, int count, TextWriter stdout)
+        public static void Write(string svg, string output, int count, TextWriter stdout)
         {
             if (output == null)
             {
                 stdout.Write(svg);
                 return;
             }
-            if (rasterizer != null)
-                Rasterizer.WritePng(rasterizer, svg, output);
+            if (Check(output))
+                Rasterizer.WritePng(svg, output);
             else
-                WriteFile(output, svg);
+                WriteBytes(output, new UTF8Encoding(false).GetBytes(svg));
             stdout.WriteLine(output + ": drew " + count + (count == 1 ? " scenario" : " scenarios"));
         }
 
-        static void WriteFile(string output, string svg)
+        /// <summary>Writes <paramref name="bytes"/> to <paramref name="output"/>, turning a failure into one plain line.</summary>
+        public static void WriteBytes(string output, byte[] bytes)
         {
             try
             {
-                File.WriteAllText(output, svg);
+                File.WriteAllBytes(output, bytes);
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is ArgumentException || e is NotSupportedException)
             {
-                throw new InputException("--out " + output, "cannot write the file (" + e.Message.Replace('\n', ' ') + ")");
+                throw new InputException("--out " + output, "cannot write the file (" + Reason(e) + ")");
             }
+        }
+
+        static string Reason(Exception e)
+        {
+            if (e is DirectoryNotFoundException) return "no such folder";
+            if (e is UnauthorizedAccessException) return "permission denied";
+            if (e is PathTooLongException) return "the path is too long";
+            return e.Message.Replace('\n', ' ');
         }
     }
 }

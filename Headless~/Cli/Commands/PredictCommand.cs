@@ -1,31 +1,31 @@
-using System.Collections.Generic;
 using System.IO;
 
 namespace Touchdown.Cli
 {
-    /// <summary><c>predict</c>: runs one model on every scenario and prints the results as JSON.</summary>
+    /// <summary><c>predict</c>: runs one model on every scenario and prints the results as JSON, one scenario at a time.</summary>
     internal static class PredictCommand
     {
-        public static int Execute(string file, string modelName, RunOptions options, TextWriter stdout, TextWriter stderr)
+        public static int Execute(string file, string modelName, RunOptions options, CliStreams io)
         {
             MotionModel model = MotionModel.FixedStep;
             if (modelName != null && !Names.TryParseModel(modelName, out model))
                 throw new InputException("--model", "expected fixed-step, analytic or paper, got \"" + modelName + "\"");
-            List<ScenarioEntry> entries = ScenarioSource.Load(file);
-            var runs = new List<ModelRun>(entries.Count);
+            ScenarioFile scenarios = ScenarioSource.Open(file, io.Stdin, DemoScene.Json, ScenarioSource.DemoName);
             bool rejected = false;
-            foreach (ScenarioEntry entry in entries)
+            using (var output = new PredictionJson(io.Stdout, scenarios.Source))
             {
-                if (!entry.IsValid)
+                foreach (ScenarioEntry entry in scenarios.Entries())
                 {
-                    stderr.WriteLine(entry.Error);
-                    rejected = true;
-                    runs.Add(null);
-                    continue;
+                    if (!entry.IsValid)
+                    {
+                        io.Stderr.WriteLine(InputException.OneLine(scenarios.Source) + ": " + entry.Error);
+                        rejected = true;
+                        output.Write(entry, null);
+                        continue;
+                    }
+                    output.Write(entry, PredictionRunner.Run(entry, model, options, false));
                 }
-                runs.Add(PredictionRunner.Run(entry, model, options));
             }
-            PredictionJson.Write(stdout, file ?? ScenarioSource.DemoName, entries, runs);
             return rejected ? Program.ExitBadInput : Program.ExitOk;
         }
     }

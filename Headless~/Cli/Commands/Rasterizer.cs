@@ -1,51 +1,46 @@
 using System;
-using System.Diagnostics;
 using System.IO;
+using SkiaSharp;
+using Svg.Skia;
 
 namespace Touchdown.Cli
 {
-    /// <summary>Turns SVG into PNG with librsvg's <c>rsvg-convert</c> (Debian package librsvg2-bin) when it is on PATH.</summary>
+    /// <summary>Turns SVG into PNG in-process with Svg.Skia (SkiaSharp), at one pixel per SVG unit; no external program.</summary>
     internal static class Rasterizer
     {
-        const string k_Tool = "rsvg-convert";
-
-        /// <summary>The full path of rsvg-convert in <paramref name="searchPath"/> (a PATH-style list), or null.</summary>
-        public static string Find(string searchPath)
+        /// <summary>Draws <paramref name="svg"/> and writes it to <paramref name="output"/> as PNG.</summary>
+        /// <exception cref="InputException">The file cannot be written, or the SVG cannot be drawn.</exception>
+        public static void WritePng(string svg, string output)
         {
-            if (string.IsNullOrEmpty(searchPath)) return null;
-            foreach (string dir in searchPath.Split(Path.PathSeparator, StringSplitOptions.RemoveEmptyEntries))
-            {
-                string candidate = Path.Combine(dir, k_Tool);
-                if (File.Exists(candidate)) return candidate;
-                if (File.Exists(candidate + ".exe")) return candidate + ".exe";
-            }
-            return null;
+            byte[] png = Encode(svg);
+            FigureOutput.WriteBytes(output, png);
         }
 
-        /// <summary>Runs <c>rsvg-convert --format png --output OUT</c> with the SVG on its standard input.</summary>
-        public static void WritePng(string tool, string svg, string output)
+        /// <summary>The PNG bytes of <paramref name="svg"/>.</summary>
+        public static byte[] Encode(string svg)
         {
-            var start = new ProcessStartInfo(tool)
+            using (var document = new SKSvg())
             {
-                RedirectStandardInput = true,
-                RedirectStandardError = true,
-                UseShellExecute = false,
-            };
-            start.ArgumentList.Add("--format");
-            start.ArgumentList.Add("png");
-            start.ArgumentList.Add("--output");
-            start.ArgumentList.Add(output);
-            string problem;
-            using (Process process = Process.Start(start))
-            {
-                process.StandardInput.Write(svg);
-                process.StandardInput.Close();
-                problem = process.StandardError.ReadToEnd();
-                process.WaitForExit();
-                if (process.ExitCode == 0) return;
+                SKPicture picture = document.FromSvg(svg);
+                if (picture == null)
+                    throw new InputException("--out", "the picture could not be drawn as PNG (write an .svg file instead)");
+                SKRect bounds = picture.CullRect;
+                int width = (int)Math.Ceiling(bounds.Width), height = (int)Math.Ceiling(bounds.Height);
+                if (width <= 0 || height <= 0 || (long)width * height > k_MaxPixels)
+                    throw new InputException("--out", "the picture is " + width + " \u00d7 " + height + " px, too large for PNG (write an .svg file instead)");
+                using (var bitmap = new SKBitmap(width, height))
+                using (var canvas = new SKCanvas(bitmap))
+                {
+                    canvas.Clear(SKColors.White);
+                    canvas.DrawPicture(picture);
+                    canvas.Flush();
+                    using (SKData data = bitmap.Encode(SKEncodedImageFormat.Png, 100))
+                        return data.ToArray();
+                }
             }
-            string line = problem.Trim().Split('\n')[0];
-            throw new InputException("--out " + output, "rsvg-convert failed" + (line.Length > 0 ? " (" + line + ")" : ""));
         }
+
+        /// <summary>Largest PNG drawn (pixels): about 400 MB of memory at 4 bytes a pixel.</summary>
+        const long k_MaxPixels = 100_000_000;
     }
 }

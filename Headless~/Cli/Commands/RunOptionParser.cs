@@ -12,16 +12,16 @@ namespace Touchdown.Cli
             {
                 if (!float.TryParse(step, NumberStyles.Float, CultureInfo.InvariantCulture, out float s)
                     || !FiniteMath.IsFinite(s) || s < PredictionLimits.MinTimeStep || s > PredictionLimits.MaxTimeStep)
-                    throw new InputException("--step", "expected a time step in [" + JsonValues.Format(PredictionLimits.MinTimeStep) + ", "
-                        + JsonValues.Format(PredictionLimits.MaxTimeStep) + "] seconds, got \"" + step + "\"");
+                    throw new InputException("--step", "expected a time step in [" + Range.Format(PredictionLimits.MinTimeStep) + ", "
+                        + Range.Format(PredictionLimits.MaxTimeStep) + "] seconds, got \"" + step + "\"");
                 options.Step = s;
             }
             if (maxSteps != null)
             {
                 if (!int.TryParse(maxSteps, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n)
                     || n < PredictionLimits.MinSteps || n > PredictionLimits.MaxSteps)
-                    throw new InputException("--max-steps", "expected an integer in [" + JsonValues.Format(PredictionLimits.MinSteps) + ", "
-                        + JsonValues.Format(PredictionLimits.MaxSteps) + "], got \"" + maxSteps + "\"");
+                    throw new InputException("--max-steps", "expected an integer in [" + Range.Format(PredictionLimits.MinSteps) + ", "
+                        + Range.Format(PredictionLimits.MaxSteps) + "], got \"" + maxSteps + "\"");
                 options.MaxSteps = n;
             }
             return options;

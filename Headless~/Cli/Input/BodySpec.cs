@@ -11,10 +11,14 @@ namespace Touchdown.Cli
         /// <summary>Velocity at launch (world units per second).</summary>
         public Vector2 Velocity;
 
-        public float GravityScale = ScenarioDefaults.GravityScale;
+        /// <summary>Multiplier on the scenario's gravity.</summary>
+        public float GravityScale;
 
         /// <summary>Linear damping, per second.</summary>
-        public float LinearDamping = ScenarioDefaults.LinearDamping;
+        public float LinearDamping;
+
+        /// <summary>The collision detection mode the fixed-step model predicts.</summary>
+        public CollisionDetection CollisionDetection;
 
         public ProbeShape Shape = ProbeShape.Point;
     }

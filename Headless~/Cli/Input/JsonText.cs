@@ -26,13 +26,13 @@ namespace Touchdown.Cli
                         {
                             throw new InputException(path.Length == 0 ? source : path, "a field name is not valid text (an unpaired surrogate escape such as \\ud800)");
                         }
-                        CheckStrings(property.Value, JsonValues.Member(path, name), source);
+                        CheckStrings(property.Value, JsonPathText.Member(path, name), source);
                     }
                     break;
                 case JsonValueKind.Array:
                     int index = 0;
                     foreach (JsonElement item in value.EnumerateArray())
-                        CheckStrings(item, JsonValues.Index(path, index++), source);
+                        CheckStrings(item, JsonPathText.Index(path, index++), source);
                     break;
                 case JsonValueKind.String:
                     try

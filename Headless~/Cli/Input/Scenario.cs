@@ -27,7 +27,7 @@ namespace Touchdown.Cli
         /// <summary><c>predictor.maxSteps</c>.</summary>
         public int MaxSteps;
 
-        /// <summary><c>predictor.maxTime</c> (seconds); <see cref="ScenarioDefaults.MaxTime"/> when absent.</summary>
+        /// <summary><c>predictor.maxTime</c> (seconds); <see cref="PredictionLimits.MaxPredictionTime"/> when absent, so only maxSteps limits the search.</summary>
         public float MaxTime;
 
         /// <summary>Contact skin (world units).</summary>

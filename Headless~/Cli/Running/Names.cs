@@ -49,6 +49,8 @@ namespace Touchdown.Cli
             }
         }
 
+        public static string Of(CollisionDetection mode) => mode == CollisionDetection.Discrete ? "discrete" : "continuous";
+
         public static string Of(SurfaceKind surface)
         {
             switch (surface)

@@ -1,4 +1,4 @@
-using System.Collections.Generic;
+using System;
 using System.IO;
 using System.Numerics;
 using System.Text;
@@ -8,28 +8,48 @@ using System.Text.Json;
 namespace Touchdown.Cli
 {
     /// <summary>
-    /// Writes the <c>predict</c> output: one object per scenario, floats in shortest round-trip form (the exact float the core returned).
-    /// Geometric fields are null unless <c>hit</c> is true; rejected scenarios carry <c>status: "rejected"</c> and the error.
+    /// Writes the <c>predict</c> output one scenario at a time (so a long file never sits in memory): one object per scenario,
+    /// floats in shortest round-trip form (the exact float the core returned). Geometric fields are null unless <c>hit</c> is
+    /// true; rejected scenarios carry <c>status: "rejected"</c> and the error. The output depends only on the input.
     /// </summary>
-    internal static class PredictionJson
+    internal sealed class PredictionJson : IDisposable
     {
-        public static void Write(TextWriter output, string source, IReadOnlyList<ScenarioEntry> entries, IReadOnlyList<ModelRun> runs)
+        readonly TextWriter m_Output;
+        readonly MemoryStream m_Buffer = new MemoryStream();
+        readonly Utf8JsonWriter m_Writer;
+
+        /// <summary>Starts the document: <c>{"source": ..., "results": [</c>.</summary>
+        public PredictionJson(TextWriter output, string source)
         {
-            var options = new JsonWriterOptions { Indented = true, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping };
-            using (var stream = new MemoryStream())
-            {
-                using (var w = new Utf8JsonWriter(stream, options))
-                {
-                    w.WriteStartObject();
-                    w.WriteString("source", source);
-                    w.WriteStartArray("results");
-                    for (int i = 0; i < entries.Count; i++)
-                        WriteEntry(w, entries[i], runs[i]);
-                    w.WriteEndArray();
-                    w.WriteEndObject();
-                }
-                output.WriteLine(Encoding.UTF8.GetString(stream.ToArray()));
-            }
+            m_Output = output;
+            m_Writer = new Utf8JsonWriter(m_Buffer, new JsonWriterOptions { Indented = true, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
+            m_Writer.WriteStartObject();
+            m_Writer.WriteString("source", source);
+            m_Writer.WriteStartArray("results");
+        }
+
+        /// <summary>Writes one scenario's result; <paramref name="run"/> is null when the scenario was rejected.</summary>
+        public void Write(ScenarioEntry entry, ModelRun run)
+        {
+            WriteEntry(m_Writer, entry, run);
+            Flush();
+        }
+
+        /// <summary>Closes the document and ends it with a line break.</summary>
+        public void Dispose()
+        {
+            m_Writer.WriteEndArray();
+            m_Writer.WriteEndObject();
+            Flush();
+            m_Output.WriteLine();
+            m_Writer.Dispose();
+        }
+
+        void Flush()
+        {
+            m_Writer.Flush();
+            m_Output.Write(Encoding.UTF8.GetString(m_Buffer.GetBuffer(), 0, (int)m_Buffer.Length));
+            m_Buffer.SetLength(0);
         }
 
         static void WriteEntry(Utf8JsonWriter w, ScenarioEntry entry, ModelRun run)
@@ -64,6 +84,7 @@ namespace Touchdown.Cli
             else w.WriteNull("terrainIndex");
             w.WriteNumber("casts", r.CastCount);
             Number(w, "deltaTime", run.Step, true);
+            w.WriteString("collisionDetection", Names.Of(run.Settings.CollisionDetection));
             w.WriteEndObject();
         }
 

@@ -13,6 +13,7 @@ namespace Touchdown.Cli
         {
             PredictionSettings settings = PredictionSettings.Default;
             settings.Model = model;
+            settings.CollisionDetection = s.Body.CollisionDetection;
             settings.FixedDeltaTime = s.FixedDeltaTime;
             settings.TimeStep = s.TimeStep;
             settings.MaxSteps = options.MaxSteps ?? s.MaxSteps;
@@ -31,13 +32,17 @@ namespace Touchdown.Cli
         public static LaunchState LaunchFor(Scenario s) =>
             new LaunchState(s.Body.Position, s.Body.Velocity, s.Gravity, s.Body.GravityScale, s.Body.LinearDamping);
 
-        public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options)
+        /// <summary>Predicts <paramref name="entry"/> with <paramref name="model"/>, keeping the path walked (for drawing).</summary>
+        public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options) => Run(entry, model, options, true);
+
+        /// <summary>As <see cref="Run(ScenarioEntry, MotionModel, RunOptions)"/>; without <paramref name="keepPath"/> no path buffer is allocated.</summary>
+        public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options, bool keepPath)
         {
             Scenario s = entry.Scenario;
             PredictionSettings settings = SettingsFor(s, model, options);
             LaunchState launch = LaunchFor(s);
             var caster = new ReferenceCaster(entry.World, s.Body.Shape);
-            int capacity = settings.Validate() == SettingsProblem.None ? settings.EffectiveSteps + 2 : 2;
+            int capacity = !keepPath ? 0 : settings.Validate() == SettingsProblem.None ? settings.EffectiveSteps + 2 : 2;
             var path = new Vector2[capacity];
             LandingResult result = LandingSolver.Predict(launch, settings, ref caster, path.AsSpan(), out int count, out bool truncated);
             return new ModelRun

@@ -1,0 +1,145 @@
+using System.IO;
+using System.Text;
+using System.Text.Json;
+using NUnit.Framework;
+
+namespace Touchdown.Cli.Tests
+{
+    /// <summary>What a new user meets first: the command list, --version, typos, odd --out values, folders and standard input.</summary>
+    public sealed class CliMessagesTests
+    {
+        [Test]
+        public void Cli_NoArguments_ListsEveryCommandExitZero()
+        {
+            CliRun run = CliRun.Of();
+
+            Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
+            foreach (string command in new[] { "predict", "draw", "legs" })
+                Assert.That(run.Stdout, Does.Match("(?m)^  " + command + " "), command);
+        }
+
+        [Test]
+        public void Cli_Version_IsThePackageJsonVersion()
+        {
+            string version = JsonDocument.Parse(File.ReadAllText(PackageJson())).RootElement.GetProperty("version").GetString();
+
+            CliRun run = CliRun.Of("--version");
+
+            Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
+            Assert.That(run.Stdout.Trim(), Is.EqualTo(version));
+        }
+
+        [TestCase("drwa", "draw")]
+        [TestCase("predcit", "predict")]
+        [TestCase("leg", "legs")]
+        public void Cli_MistypedCommand_OneLineWithSuggestion(string typed, string meant)
+        {
+            CliRun run = CliRun.Of(typed);
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
+            Assert.That(run.ErrorLines[0], Is.EqualTo(typed + ": unknown command (expected predict, draw, legs) (did you mean " + meant + "?)"));
+        }
+
+        [Test]
+        public void Cli_UnrelatedCommand_NoSuggestion()
+        {
+            CliRun run = CliRun.Of("fly");
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "fly: unknown command (expected predict, draw, legs)" }));
+        }
+
+        [Test]
+        public void Predict_MistypedOption_OneLineWithSuggestion()
+        {
+            CliRun run = CliRun.Of("predict", "--modle", "analytic");
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
+            Assert.That(run.ErrorLines[0], Does.StartWith("--modle: unknown option (did you mean --model?)"));
+        }
+
+        [Test]
+        public void Predict_FolderAsScenarioFile_SaysFolder()
+        {
+            string folder = TempFiles.NewPath("");
+            Directory.CreateDirectory(folder);
+
+            CliRun run = CliRun.Of("predict", folder);
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { folder + ": is a folder, not a scenario file" }));
+        }
+
+        [TestCase("draw")]
+        [TestCase("legs")]
+        public void Draw_OutIsAFolder_OneLineNoFileWritten(string command)
+        {
+            string folder = TempFiles.NewPath("");
+            Directory.CreateDirectory(folder);
+
+            CliRun run = CliRun.Of(command, "--out", folder);
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "--out " + folder + ": is a folder; give a file name ending in .svg or .png" }));
+            Assert.That(Directory.GetFileSystemEntries(folder), Is.Empty);
+        }
+
+        [Test]
+        public void Draw_OutIsEmpty_OneLineWithoutDotNetWording()
+        {
+            CliRun run = CliRun.Of("draw", "--out", "");
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
+            Assert.That(run.ErrorLines[0], Does.StartWith("--out: the file name is empty"));
+            Assert.That(run.Stderr, Does.Not.Contain("Parameter"));
+        }
+
+        [TestCase(".jpg", "unknown picture type \".jpg\"")]
+        [TestCase(".svg.txt", "unknown picture type \".txt\"")]
+        [TestCase("", "has no extension")]
+        public void Draw_OutWithOtherExtension_RejectedNothingWritten(string extension, string problem)
+        {
+            string output = TempFiles.NewPath(extension);
+
+            CliRun run = CliRun.Of("draw", "--out", output);
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "--out " + output + ": " + problem + " (expected a file name ending in .svg or .png)" }));
+            Assert.That(File.Exists(output), Is.False);
+        }
+
+        [TestCase("predict")]
+        [TestCase("draw")]
+        [TestCase("legs")]
+        public void Command_DashReadsStandardInput_SameOutputAsTheFile(string command)
+        {
+            string file = TempFiles.Example("flat-ground.json");
+
+            CliRun fromFile = CliRun.Of(command, file);
+            CliRun fromStdin = CliRun.WithInput(File.ReadAllBytes(file), command, "-");
+
+            Assert.That(fromStdin.ExitCode, Is.EqualTo(0), fromStdin.Stderr);
+            Assert.That(fromStdin.Stdout.Replace("(standard input)", file), Is.EqualTo(fromFile.Stdout));
+        }
+
+        [Test]
+        public void Predict_BadStandardInput_NamedStandardInput()
+        {
+            CliRun run = CliRun.WithInput(Encoding.UTF8.GetBytes("{}"), "predict", "-");
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "(standard input): scenarios: missing required field" }));
+        }
+
+        static string PackageJson()
+        {
+            var dir = new DirectoryInfo(TestContext.CurrentContext.TestDirectory);
+            while (dir != null && !File.Exists(Path.Combine(dir.FullName, "package.json"))) dir = dir.Parent;
+            Assert.That(dir, Is.Not.Null, "package.json above the test folder");
+            return Path.Combine(dir.FullName, "package.json");
+        }
+    }
+}
