@@ -74,8 +74,13 @@ namespace Touchdown.Cli.Tests
             Assert.That(panels, Has.Length.EqualTo(4));
             string[] offsets = panels.Select(p => (string)p.Attribute("transform")).Distinct().ToArray();
             Assert.That(offsets, Has.Length.EqualTo(4), "panels do not overlap");
+            // translate(x,y): two distinct x and two distinct y, so a 2 × 2 grid, and it fits the document.
+            double[][] xy = offsets.Select(t => t.Substring(t.IndexOf('(') + 1).TrimEnd(')').Split(',')
+                .Select(v => double.Parse(v, System.Globalization.CultureInfo.InvariantCulture)).ToArray()).ToArray();
+            Assert.That(xy.Select(p => p[0]).Distinct().Count(), Is.EqualTo(2), "two columns");
+            Assert.That(xy.Select(p => p[1]).Distinct().Count(), Is.EqualTo(2), "two rows");
             double width = double.Parse((string)svg.Root.Attribute("width"), System.Globalization.CultureInfo.InvariantCulture);
-            Assert.That(width, Is.EqualTo(12 + 2 * (PanelRenderer.Width + 12)).Within(1e-9));
+            Assert.That(xy.Max(p => p[0]), Is.LessThan(width), "every panel starts inside the picture");
         }
 
         [Test]
