@@ -1,5 +1,4 @@
 using System;
-using System.Collections.Generic;
 using System.Globalization;
 using System.Numerics;
 using System.Text.Json;
@@ -40,41 +39,6 @@ namespace Touchdown.Cli
             if (count != 2)
                 throw new ScenarioJsonException("expected [x, y] (2 numbers), got " + count + (count == 1 ? " element" : " elements"), subPath);
             return new Vector2(xy[0], xy[1]);
-        }
-    }
-
-    /// <summary>An optional <c>[x, y]</c>: absent is null, an explicit null is rejected.</summary>
-    internal sealed class OptionalVector2Converter : JsonConverter<Vector2?>
-    {
-        public override bool HandleNull => true;
-
-        public override Vector2? Read(ref Utf8JsonReader reader, Type typeToConvert, JsonSerializerOptions options) =>
-            Vector2Converter.ReadVector(ref reader, "");
-
-        public override void Write(Utf8JsonWriter writer, Vector2? value, JsonSerializerOptions options) =>
-            new Vector2Converter().Write(writer, value.Value, options);
-    }
-
-    /// <summary>Reads an array of <c>[x, y]</c> points; a bad point is reported at its index (<c>points[3][0]</c>).</summary>
-    internal sealed class PointsConverter : JsonConverter<Vector2[]>
-    {
-        public override bool HandleNull => true;
-
-        public override Vector2[] Read(ref Utf8JsonReader reader, Type typeToConvert, JsonSerializerOptions options)
-        {
-            if (reader.TokenType != JsonTokenType.StartArray)
-                throw new ScenarioJsonException("expected an array of [x, y] points, got " + JsonToken.Describe(ref reader));
-            var points = new List<Vector2>();
-            while (reader.Read() && reader.TokenType != JsonTokenType.EndArray)
-                points.Add(Vector2Converter.ReadVector(ref reader, "[" + points.Count.ToString(CultureInfo.InvariantCulture) + "]"));
-            return points.ToArray();
-        }
-
-        public override void Write(Utf8JsonWriter writer, Vector2[] value, JsonSerializerOptions options)
-        {
-            writer.WriteStartArray();
-            foreach (Vector2 point in value) new Vector2Converter().Write(writer, point, options);
-            writer.WriteEndArray();
         }
     }
 }
