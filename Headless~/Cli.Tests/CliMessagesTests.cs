@@ -134,6 +134,24 @@ namespace Touchdown.Cli.Tests
             Assert.That(run.ErrorLines, Is.EqualTo(new[] { "(standard input): scenarios: missing required field" }));
         }
 
+        [TestCase("draw")]
+        [TestCase("legs")]
+        public void Draw_MoreScenariosThanAFigureShows_OneLineBeforeAnyWork(string command)
+        {
+            string scenario = JsonDocument.Parse(ScenarioJson.Valid).RootElement.GetProperty("scenarios")[0].GetRawText();
+            var many = new StringBuilder("{\"scenarios\": [");
+            for (int i = 0; i <= FigureOutput.MaxScenarios; i++) many.Append(i == 0 ? "" : ",").Append(scenario);
+            string file = TempFiles.Write(many.Append("]}").ToString());
+            string output = TempFiles.NewPath(".svg");
+
+            CliRun run = CliRun.Of(command, file, "--out", output);
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
+            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": holds " + (FigureOutput.MaxScenarios + 1) + " scenarios; a figure shows at most"));
+            Assert.That(File.Exists(output), Is.False);
+        }
+
         static string PackageJson()
         {
             var dir = new DirectoryInfo(TestContext.CurrentContext.TestDirectory);

@@ -63,6 +63,39 @@ namespace Touchdown.Cli.Tests
         }
 
         [Test]
+        public void Settings_CollisionDetectionAbsent_ContinuousLikeTheCore()
+        {
+            Scenario s = ParseOne(k_Minimal);
+
+            PredictionSettings p = PredictionRunner.SettingsFor(s, MotionModel.FixedStep, new RunOptions());
+
+            Assert.That(p.CollisionDetection, Is.EqualTo(CollisionDetection.Continuous));
+        }
+
+        [Test]
+        public void Settings_CollisionDetectionDiscrete_PassedToTheCoreAndEchoed()
+        {
+            string json = ScenarioJson.With(k_Minimal, "scenarios[0].body.collisionDetection", "\"discrete\"");
+
+            PredictionSettings p = PredictionRunner.SettingsFor(ParseOne(json), MotionModel.FixedStep, new RunOptions());
+            CliRun run = CliRun.Of("predict", TempFiles.Write(json));
+
+            Assert.That(p.CollisionDetection, Is.EqualTo(CollisionDetection.Discrete));
+            Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
+            Assert.That(run.Result("minimal").GetProperty("collisionDetection").GetString(), Is.EqualTo("discrete"));
+        }
+
+        [Test]
+        public void Parse_PolygonWithCollinearVertex_AcceptedAsTheCoreAcceptsIt()
+        {
+            string json = ScenarioJson.With("scenarios[0].terrain[3].points", "[[18, 0], [19, 0], [20, 0], [19, 1.5]]");
+
+            Scenario s = ParseOne(json);
+
+            Assert.That(s.Terrain[3].Points, Has.Length.EqualTo(4));
+        }
+
+        [Test]
         public void Parse_ClockwisePolygon_StoredCounterClockwise()
         {
             string json = ScenarioJson.With("scenarios[0].terrain[3].points", "[[0, 0], [0, 1], [1, 1], [1, 0]]");
