@@ -134,22 +134,39 @@ namespace Touchdown.Cli.Tests
             Assert.That(run.ErrorLines, Is.EqualTo(new[] { "(standard input): scenarios: missing required field" }));
         }
 
-        [TestCase("draw")]
-        [TestCase("legs")]
-        public void Draw_MoreScenariosThanAFigureShows_OneLineBeforeAnyWork(string command)
+        [Test]
+        public void Legs_MoreScenariosThanAFigureShows_OneLineBeforeAnyWork()
         {
             string scenario = JsonDocument.Parse(ScenarioJson.Valid).RootElement.GetProperty("scenarios")[0].GetRawText();
             var many = new StringBuilder("{\"scenarios\": [");
-            for (int i = 0; i <= FigureOutput.MaxScenarios; i++) many.Append(i == 0 ? "" : ",").Append(scenario);
+            for (int i = 0; i <= FigureWriter.MaxPanels; i++) many.Append(i == 0 ? "" : ",").Append(scenario);
             string file = TempFiles.Write(many.Append("]}").ToString());
             string output = TempFiles.NewPath(".svg");
 
-            CliRun run = CliRun.Of(command, file, "--out", output);
+            CliRun run = CliRun.Of("legs", file, "--out", output);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": holds " + (FigureOutput.MaxScenarios + 1) + " scenarios; a figure shows at most"));
+            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": holds " + (FigureWriter.MaxPanels + 1) + " scenarios; a legs figure shows at most"));
             Assert.That(File.Exists(output), Is.False);
+        }
+
+        [Test]
+        public void Draw_MoreScenariosThanADrawingHolds_CountsThemAndStillChecksTheRest()
+        {
+            string scenario = JsonDocument.Parse(ScenarioJson.Valid).RootElement.GetProperty("scenarios")[0].GetRawText();
+            int count = FigureWriter.MaxPanels + 2;
+            var many = new StringBuilder("{\"scenarios\": [");
+            for (int i = 0; i < count - 1; i++) many.Append(i == 0 ? "" : ",").Append(scenario);
+            many.Append(",").Append(scenario.Replace("\"base\"", "\"last\"").Replace("\"radius\": 1.5", "\"radius\": 0"));
+            string file = TempFiles.Write(many.Append("]}").ToString());
+            string output = TempFiles.NewPath(".svg");
+
+            CliRun run = CliRun.Of("draw", file, "--out", output);
+
+            Assert.That(run.ExitCode, Is.EqualTo(2), "the last scenario is bad");
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { file + ": scenarios[" + (count - 1) + "].terrain[2].radius: expected a positive number, got 0 (scenario \"last\")" }));
+            Assert.That(run.Stdout, Is.EqualTo(output + ": drew " + FigureWriter.MaxPanels + " of " + count + " scenarios" + System.Environment.NewLine));
         }
 
         static string PackageJson()

@@ -7,9 +7,6 @@ namespace Touchdown.Cli
     /// <summary>Where a drawn figure goes: stdout, an SVG file or a PNG file; shared by draw and legs.</summary>
     internal static class FigureOutput
     {
-        /// <summary>Most scenarios drawn in one figure: each is a panel about 820 × 556 px.</summary>
-        public const int MaxScenarios = 100;
-
         /// <summary>
         /// Checks <c>--out</c> before any work is done: null (stdout) or a file name ending in .svg or .png that is not a folder.
         /// Returns true when the figure is to be a PNG.
@@ -29,12 +26,12 @@ namespace Touchdown.Cli
                 + " (expected a file name ending in .svg or .png)");
         }
 
-        /// <summary>Refuses to draw more than <see cref="MaxScenarios"/> scenarios in one figure.</summary>
+        /// <summary>Refuses to draw more than <see cref="FigureWriter.MaxPanels"/> scenarios in one <c>legs</c> figure.</summary>
         public static void CheckCount(ScenarioFile file)
         {
-            if (file.Count > MaxScenarios)
-                throw new InputException(file.Source, "holds " + file.Count + " scenarios; a figure shows at most " + MaxScenarios
-                    + " (split the file, or use predict, which reads any number)");
+            if (file.Count > FigureWriter.MaxPanels)
+                throw new InputException(file.Source, "holds " + file.Count + " scenarios; a legs figure shows at most " + FigureWriter.MaxPanels
+                    + " (split the file)");
         }
 
         /// <summary>Writes <paramref name="svg"/> and, for a file, one confirmation line on <paramref name="stdout"/>.</summary>
@@ -42,7 +39,10 @@ namespace Touchdown.Cli
         /// <param name="output">The file (checked by <see cref="Check"/>), or null for stdout.</param>
         /// <param name="count">Scenarios drawn, for the confirmation line.</param>
         /// <param name="stdout">Standard output.</param>
-        public static void Write(string svg, string output, int count, TextWriter stdout)
+        public static void Write(string svg, string output, int count, TextWriter stdout) => Write(svg, output, count, count, stdout);
+
+        /// <summary>As <see cref="Write(string, string, int, TextWriter)"/> when only <paramref name="drawn"/> of <paramref name="total"/> scenarios are drawn.</summary>
+        public static void Write(string svg, string output, int drawn, int total, TextWriter stdout)
         {
             if (output == null)
             {
@@ -53,7 +53,7 @@ namespace Touchdown.Cli
                 Rasterizer.WritePng(svg, output);
             else
                 WriteBytes(output, new UTF8Encoding(false).GetBytes(svg));
-            stdout.WriteLine(output + ": drew " + count + (count == 1 ? " scenario" : " scenarios"));
+            stdout.WriteLine(output + ": drew " + (drawn < total ? drawn + " of " : "") + total + (total == 1 ? " scenario" : " scenarios"));
         }
 
         /// <summary>Writes <paramref name="bytes"/> to <paramref name="output"/>, turning a failure into one plain line.</summary>
