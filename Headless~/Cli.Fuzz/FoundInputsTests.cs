@@ -18,6 +18,15 @@ namespace Touchdown.Cli.Fuzz
             yield return new TestCaseData("{\"scenarios\": [{\"name\": \"ok\", \"x\\r\\ny\": 1}]}", new string[0]).SetName("Predict_LineBreakInAnUnknownFieldName_StaysOneLine");
             yield return new TestCaseData("{\"scenarios\": [{\"name\": \"ok\"}]}", new[] { "--model", "analytic\n" }).SetName("Predict_LineBreakInAnOptionValue_StaysOneLine");
             yield return new TestCaseData("{\"scenarios\": [{\"name\": \"ok\"}]}", new[] { "--step", "0.02\u2028x" }).SetName("Predict_LineSeparatorInAnOptionValue_StaysOneLine");
+            yield return new TestCaseData(TenThousandPoints(), new string[0]).SetName("Predict_TenThousandPointsAsScenarios_EachRejectedCheaply");
+        }
+
+        /// <summary>A <c>scenarios</c> array of 10 000 <c>[x, y]</c> points (a "huge array" mutation): 10 000 one-line rejections.</summary>
+        static string TenThousandPoints()
+        {
+            var text = new StringBuilder("{\"scenarios\": [");
+            for (int i = 0; i < 10000; i++) text.Append(i == 0 ? "" : ",").Append('[').Append(i).Append(", 0.5]");
+            return text.Append("]}").ToString();
         }
 
         [TestCaseSource(nameof(Cases))]

@@ -11,8 +11,14 @@ namespace Touchdown.Cli.Fuzz
     /// <summary>One input run through <c>touchdown predict</c> in-process, and the checks every run must pass.</summary>
     internal static class FuzzRun
     {
-        /// <summary>Longest time one input may take (parse, build the world, predict), seconds.</summary>
+        /// <summary>
+        /// Most processor time one input may take (parse, build the world, predict), seconds. Processor time, not wall time, so
+        /// a busy machine does not fail the run; an input that never ends is caught by <see cref="HangSeconds"/>.
+        /// </summary>
         public const double TimeLimitSeconds = 2.0;
+
+        /// <summary>Wall time after which an input counts as hanging, seconds.</summary>
+        public const double HangSeconds = 60.0;
 
         /// <summary>Runs <paramref name="input"/> from <paramref name="file"/>; returns null when every promise holds, else what broke.</summary>
         public static string Check(byte[] input, string file, List<string> options, out int exitCode, out string stderr, out double seconds)
@@ -22,12 +28,14 @@ namespace Touchdown.Cli.Fuzz
             args.AddRange(options);
             var stdout = new StringWriter();
             var errors = new StringWriter();
+            Process self = Process.GetCurrentProcess();
+            TimeSpan cpuBefore = self.TotalProcessorTime;
             var clock = Stopwatch.StartNew();
             Task<int> run = Task.Run(() => Program.Run(args.ToArray(), stdout, errors));
             bool finished;
             try
             {
-                finished = run.Wait(TimeSpan.FromSeconds(4 * TimeLimitSeconds));
+                finished = run.Wait(TimeSpan.FromSeconds(HangSeconds));
             }
             catch (AggregateException e)
             {
@@ -36,17 +44,19 @@ namespace Touchdown.Cli.Fuzz
                 seconds = clock.Elapsed.TotalSeconds;
                 return "an exception escaped Program.Run: " + e.InnerException;
             }
-            seconds = clock.Elapsed.TotalSeconds;
             if (!finished)
             {
                 exitCode = -1;
                 stderr = "";
-                return "no answer within " + 4 * TimeLimitSeconds + " s (hang?)";
+                seconds = clock.Elapsed.TotalSeconds;
+                return "no answer within " + HangSeconds + " s (hang?)";
             }
+            self.Refresh();
+            seconds = (self.TotalProcessorTime - cpuBefore).TotalSeconds;
             exitCode = run.Result;
             stderr = errors.ToString();
             if (seconds > TimeLimitSeconds)
-                return "took " + seconds.ToString("0.00") + " s, more than " + TimeLimitSeconds + " s";
+                return "took " + seconds.ToString("0.00") + " s of processor time, more than " + TimeLimitSeconds + " s";
             if (exitCode != Program.ExitOk && exitCode != Program.ExitBadInput)
                 return "exit code " + exitCode + " (expected 0 or 2)";
             string output = stdout.ToString();

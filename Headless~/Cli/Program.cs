@@ -26,8 +26,12 @@ namespace Touchdown.Cli
         /// <returns>The process exit code.</returns>
         public static int Main(string[] args)
         {
+            // Buffered, flushed once at the end: a long file writes a line per scenario, and a flush per line costs more than the prediction.
+            var encoding = new System.Text.UTF8Encoding(false);
             using (Stream stdin = Console.OpenStandardInput())
-                return Run(args, stdin, Console.Out, Console.Error);
+            using (var stdout = new StreamWriter(Console.OpenStandardOutput(), encoding, 1 << 16) { AutoFlush = false })
+            using (var stderr = new StreamWriter(Console.OpenStandardError(), encoding, 1 << 12) { AutoFlush = false })
+                return Run(args, stdin, stdout, stderr);
         }
 
         /// <summary>Runs the CLI in-process with nothing on standard input.</summary>

@@ -49,9 +49,22 @@ namespace Touchdown.Cli
             var options = new JsonDocumentOptions { CommentHandling = JsonCommentHandling.Skip, MaxDepth = MaxDepth };
             for (int i = 0; i < m_Items.Count; i++)
             {
+                if (m_Utf8[m_Items[i].Start] != (byte)'{')
+                {
+                    yield return ScenarioReader.NotAnObject(i, Describe(m_Items[i].Start, m_Items[i].Length));
+                    continue;
+                }
                 using (JsonDocument document = JsonDocument.Parse(m_Utf8.AsMemory(m_Items[i].Start, m_Items[i].Length), options))
                     yield return ScenarioReader.Read(document.RootElement, i);
             }
+        }
+
+        /// <summary>What the JSON value at these bytes is, in the words of <see cref="JsonToken.Describe(ref Utf8JsonReader)"/>.</summary>
+        string Describe(int start, int length)
+        {
+            var reader = new Utf8JsonReader(m_Utf8.AsSpan(start, length), new JsonReaderOptions { CommentHandling = JsonCommentHandling.Skip, MaxDepth = MaxDepth });
+            reader.Read();
+            return JsonToken.Describe(ref reader);
         }
 
         /// <summary>Checks the syntax and the root object; returns where each element of <c>scenarios</c> lies in the bytes.</summary>

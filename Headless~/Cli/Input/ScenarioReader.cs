@@ -38,6 +38,16 @@ namespace Touchdown.Cli
             return entry;
         }
 
+        /// <summary>
+        /// The entry for an element of <c>scenarios</c> that is not an object, described by <paramref name="what"/> (such as
+        /// <c>an array</c>): rejected without parsing it, so a long array of such elements stays cheap.
+        /// </summary>
+        public static ScenarioEntry NotAnObject(int index, string what) => new ScenarioEntry
+        {
+            Index = index,
+            Error = new InputException(JsonPathText.Index("scenarios", index), "expected a scenario (an object), got " + what).Message,
+        };
+
         /// <summary>The scenario's name when it is readable, so even a rejected scenario's message can name it.</summary>
         static string PeekName(JsonElement item)
         {

@@ -32,8 +32,11 @@ namespace Touchdown.Cli
         public void Write(ScenarioEntry entry, ModelRun run)
         {
             WriteEntry(m_Writer, entry, run);
-            Flush();
+            if (m_Writer.BytesPending + m_Buffer.Length >= k_FlushBytes) Flush();
         }
+
+        /// <summary>Output is handed on in pieces of about this many bytes: memory stays bounded, and a long file is not written line by line.</summary>
+        const int k_FlushBytes = 1 << 16;
 
         /// <summary>Closes the document and ends it with a line break.</summary>
         public void Dispose()
