@@ -1,39 +1,43 @@
-using System;
 using System.Collections.Generic;
-using System.IO;
 
 namespace Touchdown.Cli
 {
-    /// <summary><c>draw</c>: runs all three models on every scenario and draws them, one panel per scenario.</summary>
+    /// <summary>
+    /// <c>draw</c>: runs all three models on every scenario and draws them, one panel per scenario, up to
+    /// <see cref="FigureWriter.MaxPanels"/>; later scenarios are checked (a bad one is reported) and counted in the footer.
+    /// </summary>
     internal static class DrawCommand
     {
-        public static int Execute(string file, string output, RunOptions options, TextWriter stdout, TextWriter stderr, string searchPath)
+        public static int Execute(string file, string output, RunOptions options, CliStreams io)
         {
-            bool png = output != null && output.EndsWith(".png", StringComparison.OrdinalIgnoreCase);
-            string rasterizer = png ? Rasterizer.Find(searchPath) : null;
-            if (png && rasterizer == null)
-                throw new InputException("--out " + output, "PNG output needs rsvg-convert on PATH (Debian/Ubuntu: apt-get install librsvg2-bin); "
-                    + "write an .svg file instead");
-            List<ScenarioEntry> entries = ScenarioSource.Load(file);
-            var panels = new List<ScenePanel>(entries.Count);
+            FigureOutput.Check(output);
+            ScenarioFile scenarios = ScenarioSource.Open(file, io.Stdin, DemoScene.Json, ScenarioSource.DemoName);
+            var panels = new List<ScenePanel>(System.Math.Min(scenarios.Count, FigureWriter.MaxPanels + 1));
             bool rejected = false;
-            foreach (ScenarioEntry entry in entries)
+            foreach (ScenarioEntry entry in scenarios.Entries())
             {
                 var panel = new ScenePanel { Entry = entry };
-                if (entry.IsValid)
+                if (!entry.IsValid)
+                {
+                    io.Stderr.WriteLine(InputException.OneLine(scenarios.Source) + ": " + entry.Error);
+                    rejected = true;
+                }
+                else if (panels.Count < FigureWriter.MaxPanels)
                 {
                     foreach (MotionModel model in Names.Models)
                         panel.Runs.Add(PredictionRunner.Run(entry, model, options));
                 }
                 else
                 {
-                    stderr.WriteLine(entry.Error);
-                    rejected = true;
+                    // Beyond the panels a drawing holds, a scenario is checked and counted but not run, and its geometry
+                    // is let go, so a long file costs memory for the drawn panels only.
+                    entry.Scenario = null;
+                    entry.World = null;
                 }
                 panels.Add(panel);
             }
-            string svg = FigureWriter.Render(panels, file ?? ScenarioSource.DemoName);
-            FigureOutput.Write(svg, output, png ? rasterizer : null, panels.Count, stdout);
+            string svg = FigureWriter.Render(panels, scenarios.Source);
+            FigureOutput.Write(svg, output, System.Math.Min(panels.Count, FigureWriter.MaxPanels), panels.Count, io.Stdout);
             return rejected ? Program.ExitBadInput : Program.ExitOk;
         }
     }
