@@ -7,13 +7,13 @@ namespace Touchdown.Benchmarks
 {
     /// <summary>
     /// Entry point. <c>bench</c> runs the BenchmarkDotNet suites (all of them unless a <c>--filter</c> is given);
-    /// <c>accuracy</c> and <c>casts</c> print deterministic markdown tables. See Documentation~/performance.md.
+    /// <c>accuracy</c> and <c>casts</c> print deterministic markdown tables; <c>ghost</c> times the Box2D ghost simulation against Touchdown on Box2D casts. See Documentation~/performance.md.
     /// </summary>
     public static class Program
     {
         /// <summary>Runs the chosen mode.</summary>
         /// <param name="args">Mode, then (for <c>bench</c>) BenchmarkDotNet's own arguments.</param>
-        /// <returns>0 on success, 1 when a benchmark failed, 2 for an unknown mode.</returns>
+        /// <returns>0 on success, 1 when a benchmark failed, 2 for an unknown mode, 3 when Box2D is unavailable for <c>ghost</c>.</returns>
         public static int Main(string[] args)
         {
             string mode = args.Length > 0 ? args[0] : "help";
@@ -29,11 +29,15 @@ namespace Touchdown.Benchmarks
                     MachineInfo.Write(Console.Out);
                     CastsReport.Write(Console.Out);
                     return 0;
+                case "ghost":
+                    MachineInfo.Write(Console.Out);
+                    return GhostReport.Write(Console.Out);
                 default:
                     Console.WriteLine("usage: dotnet run -c Release --project Headless~/Benchmarks -- <mode>");
                     Console.WriteLine("  bench [--filter <glob>] [other BenchmarkDotNet options]   time and allocation (all suites by default)");
                     Console.WriteLine("  accuracy                                                   landing error tables (markdown)");
                     Console.WriteLine("  casts                                                      casts, scaling and allocation tables (markdown)");
+                    Console.WriteLine("  ghost                                                      Box2D ghost simulation vs Touchdown on Box2D casts (markdown)");
                     return mode == "help" || mode == "--help" ? 0 : 2;
             }
         }

@@ -29,6 +29,19 @@ namespace Touchdown.Benchmarks
             }
         }
 
+        /// <summary>The <paramref name="fraction"/> quantile (0.1 = the 10th percentile), nearest rank; NaN when empty.</summary>
+        /// <param name="fraction">In [0, 1].</param>
+        /// <returns>The value at rank ⌈fraction·count⌉ (at least the first).</returns>
+        public double Percentile(double fraction)
+        {
+            if (m_Values.Count == 0)
+                return double.NaN;
+            var sorted = new List<double>(m_Values);
+            sorted.Sort();
+            int rank = (int)Math.Ceiling(fraction * sorted.Count);
+            return sorted[Math.Clamp(rank - 1, 0, sorted.Count - 1)];
+        }
+
         /// <summary>The largest value; NaN when empty.</summary>
         public double Max
         {

@@ -1,0 +1,190 @@
+using System;
+using System.Numerics;
+using Touchdown.Box2D;
+
+namespace Touchdown.Benchmarks
+{
+    /// <summary>
+    /// An <see cref="ISegmentCaster"/> answered by Box2D 2.4.1 itself, over the static fixtures of a <see cref="Box2DLevel"/>:
+    /// what a Unity caster does through <c>Physics2D</c>, without Unity. A point probe with no inflation is a
+    /// <c>b2World::RayCast</c>; anything else sweeps the probe's <c>b2DistanceProxy</c> (core points, radius = probe radius +
+    /// inflation) with <c>b2ShapeCast</c> against every fixture <c>b2World::QueryAABB</c> returns for the swept box.
+    /// <para>
+    /// Geometry: a fixture is its core (Box2D's edge or polygon without its 0.01 skin); the solver's contact skin stands for that
+    /// skin. <c>b2ShapeCast</c> stops at core distance σ = max(0.01, r_A + r_B − 0.01) with r_A = 0.01, that is σ = probe radius +
+    /// inflation (≥ 0.01), reached by conservative advancement from outside within 0.5·linearSlop: its fraction is never later
+    /// than the true first touch, as a conservative sweep requires. <c>b2ShapeCast</c> reports nothing for shapes within σ at the
+    /// start, so those are found first with <c>b2Distance</c> (cores, no radii) and reported at fraction 0 as
+    /// <see cref="CastHit.StartedInside"/>; an exact sweep keeps them only when the motion goes into them.
+    /// </para>
+    /// Allocation-free per cast (buffers are made once); not thread-safe (the level's buffers are shared).
+    /// </summary>
+    public struct Box2DCaster : ISegmentCaster
+    {
+        const float k_Sigma = 0.01f; // b2_polygonRadius: the smallest target distance b2ShapeCast uses
+        readonly Box2DLevel m_Level;
+        readonly IntPtr[] m_Found;
+        readonly Native.RayHit[] m_Rays;
+        readonly Native.Proxy m_Probe;
+        readonly Vector2 m_HalfExtent;
+        readonly bool m_IsPoint;
+
+        /// <summary>Creates a caster that sweeps <paramref name="probe"/> through <paramref name="level"/>.</summary>
+        /// <param name="level">The Box2D world and its fixture table.</param>
+        /// <param name="probe">The body (point, circle, box or capsule), never rotated.</param>
+        public Box2DCaster(Box2DLevel level, ProbeShape probe)
+        {
+            m_Level = level ?? throw new ArgumentNullException(nameof(level));
+            m_Found = new IntPtr[level.FixtureCount + 16];
+            m_Rays = new Native.RayHit[4];
+            Vector2 half = 0.5f * probe.Size;
+            Span<Vector2> points = stackalloc Vector2[4];
+            int count;
+            float radius = 0f;
+            switch (probe.Kind)
+            {
+                case ProbeKind.Circle:
+                    points[0] = Vector2.Zero;
+                    count = 1;
+                    radius = probe.Radius;
+                    break;
+                case ProbeKind.Capsule when half.Y > probe.Radius:
+                    points[0] = new Vector2(0f, probe.Radius - half.Y);
+                    points[1] = new Vector2(0f, half.Y - probe.Radius);
+                    count = 2;
+                    radius = probe.Radius;
+                    break;
+                case ProbeKind.Capsule:
+                    points[0] = Vector2.Zero;
+                    count = 1;
+                    radius = probe.Radius;
+                    break;
+                case ProbeKind.Box when half.X > 0f && half.Y > 0f:
+                    points[0] = -half;
+                    points[1] = new Vector2(half.X, -half.Y);
+                    points[2] = half;
+                    points[3] = new Vector2(-half.X, half.Y);
+                    count = 4;
+                    break;
+                default:
+                    points[0] = Vector2.Zero;
+                    count = 1;
+                    break;
+            }
+            m_Probe = B2Geometry.MakeProxy(points.Slice(0, count), radius);
+            m_HalfExtent = Vector2.Max(half, new Vector2(radius));
+            m_IsPoint = probe.Kind == ProbeKind.Point || (count == 1 && radius == 0f);
+        }
+
+        /// <inheritdoc />
+        public bool SupportsProbe => m_Level != null;
+
+        /// <inheritdoc />
+        public bool Cast(in SweepQuery query, out CastHit hit)
+        {
+            hit = default;
+            Vector2 start = query.Start, d = query.End - query.Start;
+            float inflation = MathF.Max(query.Inflation, 0f);
+            if (m_Level == null || !FiniteMath.IsFinite(start) || !FiniteMath.IsFinite(query.End) || !FiniteMath.IsFinite(inflation))
+                return false;
+            if (m_IsPoint && inflation == 0f)
+                return Ray(start, query.End, out hit);
+
+            float radius = m_Probe.Radius + inflation;
+            float sigma = MathF.Max(k_Sigma, radius);
+            Vector2 reach = m_HalfExtent + new Vector2(inflation + k_Sigma);
+            Vector2 lower = Vector2.Min(start, query.End) - reach, upper = Vector2.Max(start, query.End) + reach;
+            int found = Math.Min(m_Level.World.QueryAabb(lower, upper, m_Found), m_Found.Length);
+
+            Native.Proxy probe = m_Probe;
+            probe.Radius = radius;
+            Native.Proxy probeCore = m_Probe;
+            probeCore.Radius = 0f;
+            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
+            Native.Transform atStart = B2Geometry.Transform(start);
+            float noise = 1e-6f * (1f + d.Length());
+            float best = float.PositiveInfinity;
+            int bestIndex = -1;
+            Vector2 bestNormal = default, bestPoint = default;
+            bool bestInside = false;
+            for (int k = 0; k < found; k++)
+            {
+                int i = m_Level.IndexOf(m_Found[k]);
+                if (i < 0)
+                    continue;
+                Vector2 min = m_Level.Min(i) - reach, max = m_Level.Max(i) + reach;
+                if (!SegmentMeetsBox(min, max, start, d))
+                    continue; // the broad phase's fat box was met, the fixture's own (grown by the probe's reach) is not
+                bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
+                if (nearStart)
+                {
+                    Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
+                    if (gap.Distance <= sigma)
+                    {
+                        var onSurface = new Vector2(gap.Ax, gap.Ay);
+                        Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
+                        Vector2 normal = gap.Distance > 1e-6f ? away / gap.Distance : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
+                        bool into = Vector2.Dot(normal, d) < -noise || d.LengthSquared() <= noise * noise;
+                        if ((query.Conservative || into) && (0f < best || (best == 0f && i < bestIndex)))
+                        {
+                            best = 0f;
+                            bestIndex = i;
+                            bestNormal = normal;
+                            bestPoint = onSurface;
+                            bestInside = true;
+                        }
+                        continue;
+                    }
+                }
+                if (!B2Geometry.ShapeCast(m_Level.Skinned(i), identity, probe, atStart, d, out Native.CastOutput cast))
+                    continue;
+                float t = Math.Clamp(cast.Lambda, 0f, 1f);
+                if (t < best || (t == best && i < bestIndex))
+                {
+                    var n = new Vector2(cast.Nx, cast.Ny);
+                    best = t;
+                    bestIndex = i;
+                    bestNormal = n;
+                    bestPoint = new Vector2(cast.Px, cast.Py) - k_Sigma * n; // b2ShapeCast's point lies on A's skin
+                    bestInside = false;
+                }
+            }
+
+            if (bestIndex < 0)
+                return false;
+            hit = new CastHit(bestPoint, bestNormal, start + best * d, best, bestIndex + 1, bestInside);
+            return true;
+        }
+
+        bool Ray(Vector2 from, Vector2 to, out CastHit hit)
+        {
+            hit = default;
+            if (m_Level.World.RayCast(from, to, m_Rays) == 0)
+                return false;
+            Native.RayHit r = m_Rays[0]; // nearest first
+            int index = m_Level.IndexOf(r.Fixture);
+            if (index < 0)
+                return false;
+            var point = new Vector2(r.Px, r.Py);
+            hit = new CastHit(point, new Vector2(r.Nx, r.Ny), point, r.Fraction, index + 1, false);
+            return true;
+        }
+
+        // Slab test: does start + t·d, t in [0, 1], meet the box? A component too small to divide by keeps its coordinate.
+        static bool SegmentMeetsBox(Vector2 min, Vector2 max, Vector2 start, Vector2 d)
+        {
+            float t0 = 0f, t1 = 1f;
+            return Slab(min.X, max.X, start.X, d.X, ref t0, ref t1) && Slab(min.Y, max.Y, start.Y, d.Y, ref t0, ref t1);
+        }
+
+        static bool Slab(float min, float max, float p, float u, ref float t0, ref float t1)
+        {
+            if (MathF.Abs(u) < 1e-20f)
+                return p >= min && p <= max;
+            float ta = (min - p) / u, tb = (max - p) / u;
+            t0 = MathF.Max(t0, MathF.Min(ta, tb));
+            t1 = MathF.Min(t1, MathF.Max(ta, tb));
+            return t0 <= t1;
+        }
+    }
+}

@@ -1,0 +1,141 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using Touchdown.Box2D;
+
+namespace Touchdown.Benchmarks
+{
+    /// <summary>
+    /// A level-sized Box2D 2.4.1 world for the ghost benchmark: hilly ground of separate two-sided edges, floating platforms
+    /// (rotated boxes) and convex rocks, all static fixtures on one static body at the origin. Every fixture has one child,
+    /// so <c>b2World::QueryAABB</c> names each at most once. The table keeps each fixture's <c>b2DistanceProxy</c> (with
+    /// Box2D's skin of 0.01 and without it) and its core bounds, read once from Box2D, so casts need no per-call look-up.
+    /// </summary>
+    public sealed class Box2DLevel : IDisposable
+    {
+        /// <summary>Ground edges (each 0.75 m wide).</summary>
+        public const int GroundEdges = 400;
+
+        /// <summary>Floating platforms.</summary>
+        public const int Platforms = 200;
+
+        /// <summary>Rocks on the ground (convex hexagons).</summary>
+        public const int Rocks = 40;
+
+        /// <summary>Left end of the ground (world units); it spans 300 m.</summary>
+        public const float Left = -150f;
+
+        readonly Dictionary<IntPtr, int> m_Index = new Dictionary<IntPtr, int>();
+        readonly List<Native.Proxy> m_SkinnedList = new List<Native.Proxy>();
+        readonly List<Native.Proxy> m_CoreList = new List<Native.Proxy>();
+        readonly List<Vector2> m_MinList = new List<Vector2>();
+        readonly List<Vector2> m_MaxList = new List<Vector2>();
+        readonly Native.Proxy[] m_Skinned;
+        readonly Native.Proxy[] m_Core;
+        readonly Vector2[] m_Min;
+        readonly Vector2[] m_Max;
+
+        /// <summary>Builds the level from a fixed seed.</summary>
+        public Box2DLevel()
+        {
+            World = new B2World(Workloads.Gravity);
+            World.SetAllowSleeping(false);
+            B2Body ground = World.CreateBody(B2BodyType.Static, Vector2.Zero);
+            float step = -2f * Left / GroundEdges;
+            for (int i = 0; i < GroundEdges; i++)
+            {
+                float x0 = Left + i * step, x1 = x0 + step;
+                Add(ground, B2ShapeDef.Edge(new Vector2(x0, GroundHeight(x0)), new Vector2(x1, GroundHeight(x1))));
+            }
+
+            var rng = new SplitMix(0x6057UL);
+            for (int i = 0; i < Platforms; i++)
+            {
+                float x = (float)rng.Range(Left + 10, -Left - 10);
+                var half = new Vector2((float)rng.Range(0.5, 3.0), (float)rng.Range(0.1, 0.5));
+                var centre = new Vector2(x, GroundHeight(x) + (float)rng.Range(2.5, 12.0));
+                Add(ground, B2ShapeDef.Box(half, centre, (float)rng.Range(-0.35, 0.35)));
+            }
+
+            var hexagon = new Vector2[6];
+            for (int i = 0; i < Rocks; i++)
+            {
+                float x = (float)rng.Range(Left + 10, -Left - 10), r = (float)rng.Range(0.3, 0.9);
+                for (int k = 0; k < 6; k++)
+                {
+                    double a = k * Math.PI / 3.0 + 0.2;
+                    hexagon[k] = new Vector2(x + r * (float)Math.Cos(a), GroundHeight(x) + 0.6f * r * (float)Math.Sin(a));
+                }
+                Add(ground, B2ShapeDef.Polygon(hexagon));
+            }
+
+            m_Skinned = m_SkinnedList.ToArray();
+            m_Core = m_CoreList.ToArray();
+            m_Min = m_MinList.ToArray();
+            m_Max = m_MaxList.ToArray();
+        }
+
+        /// <summary>The Box2D world (static fixtures only, between ghost flights).</summary>
+        public B2World World { get; }
+
+        /// <summary>How many static fixtures the level has.</summary>
+        public int FixtureCount => m_Core.Length;
+
+        /// <summary>Ground height at <paramref name="x"/> (world units): a sum of two sines, vertices joined by straight edges.</summary>
+        /// <param name="x">Horizontal position (world units).</param>
+        /// <returns>The height of the hill curve there.</returns>
+        public static float GroundHeight(float x) => 2f * MathF.Sin(x / 13f) + 0.8f * MathF.Sin(x / 4.1f);
+
+        /// <summary>The fixture's index in this table (its surface id − 1), or −1 for a fixture of another body.</summary>
+        /// <param name="fixture">A fixture handle from a query.</param>
+        /// <returns>The index.</returns>
+        public int IndexOf(IntPtr fixture) => m_Index.TryGetValue(fixture, out int i) ? i : -1;
+
+        /// <summary>The fixture's distance proxy with Box2D's radius (0.01 for edges and polygons).</summary>
+        /// <param name="index">Table index.</param>
+        /// <returns>The proxy.</returns>
+        public ref readonly Native.Proxy Skinned(int index) => ref m_Skinned[index];
+
+        /// <summary>The fixture's core: the same vertices with radius 0.</summary>
+        /// <param name="index">Table index.</param>
+        /// <returns>The proxy.</returns>
+        public ref readonly Native.Proxy Core(int index) => ref m_Core[index];
+
+        /// <summary>Lower corner of the fixture core's bounds.</summary>
+        /// <param name="index">Table index.</param>
+        /// <returns>World units.</returns>
+        public Vector2 Min(int index) => m_Min[index];
+
+        /// <summary>Upper corner of the fixture core's bounds.</summary>
+        /// <param name="index">Table index.</param>
+        /// <returns>World units.</returns>
+        public Vector2 Max(int index) => m_Max[index];
+
+        /// <summary>Destroys the Box2D world.</summary>
+        public void Dispose() => World.Dispose();
+
+        unsafe void Add(B2Body body, B2ShapeDef def)
+        {
+            def.UserId = m_CoreList.Count + 1;
+            B2Fixture fixture = body.CreateFixture(def);
+            if (fixture.IsNull || fixture.ChildCount != 1)
+                throw new InvalidOperationException("Box2D rejected a level fixture.");
+            Native.Proxy proxy = fixture.Proxy(0);
+            var min = new Vector2(float.PositiveInfinity);
+            var max = new Vector2(float.NegativeInfinity);
+            for (int k = 0; k < proxy.Count; k++)
+            {
+                var v = new Vector2(proxy.V[2 * k], proxy.V[2 * k + 1]);
+                min = Vector2.Min(min, v);
+                max = Vector2.Max(max, v);
+            }
+            Native.Proxy core = proxy;
+            core.Radius = 0f;
+            m_Index.Add(fixture.Handle, m_CoreList.Count);
+            m_SkinnedList.Add(proxy);
+            m_CoreList.Add(core);
+            m_MinList.Add(min);
+            m_MaxList.Add(max);
+        }
+    }
+}
