@@ -64,7 +64,7 @@ namespace Touchdown.Benchmarks
         /// <returns>Sum of the predicted landing times (s).</returns>
         public static float PredictAll(Contender contender, in PredictionSettings settings, Workload work)
         {
-            ReferenceCaster caster = work.Scene.Caster;
+            ReferenceCaster caster = work.Caster;
             LaunchState[] launches = work.Launches;
             float sum = 0f;
             if (contender == Contender.Ghost)

@@ -19,7 +19,7 @@ namespace Touchdown.Benchmarks
         public static Outcome[] Predict(Contender contender, Workload work, out int countMismatches)
         {
             PredictionSettings settings = Contenders.Settings(contender);
-            var caster = new CountingCaster<ReferenceCaster>(work.Scene.Caster);
+            var caster = new CountingCaster<ReferenceCaster>(work.Caster);
             var outcomes = new Outcome[work.Launches.Length];
             countMismatches = 0;
             for (int i = 0; i < outcomes.Length; i++)

@@ -12,7 +12,10 @@ namespace Touchdown.Benchmarks
         /// <summary>Terrain sizes (segments); the same values as <see cref="TerrainBenchmarks.Segments"/>.</summary>
         public static readonly int[] Sizes = { 10, 100, 1_000, 10_000, 100_000 };
 
-        /// <summary>Writes both tables.</summary>
+        /// <summary>Dense-terrain sizes (segments in 1 km); the same values as <see cref="DenseTerrainBenchmarks.Segments"/>.</summary>
+        public static readonly int[] DenseSizes = { 1_000, 100_000 };
+
+        /// <summary>Writes the three tables.</summary>
         /// <param name="writer">Destination.</param>
         /// <param name="countMismatches">Adds predictions whose reported casts differ from the counted ones.</param>
         public static void Write(TextWriter writer, ref int countMismatches)
@@ -24,12 +27,19 @@ namespace Touchdown.Benchmarks
             foreach (int segments in Sizes)
                 AddRow(terrain, Workloads.ForTerrain(segments, Workloads.ScalingLaunches), ref countMismatches);
 
+            var dense = new MarkdownTable(Header("Segments in 1 km"));
+            foreach (int segments in DenseSizes)
+                AddRow(dense, Workloads.ForDenseTerrain(segments, Workloads.DenseLaunches), ref countMismatches);
+
             writer.WriteLine("### Scaling with flight duration (jumps onto flat ground, 100 launches per row)");
             writer.WriteLine();
             duration.Write(writer);
             writer.WriteLine("### Scaling with terrain size (the same 100 hops, hilly terrain of 1 m segments)");
             writer.WriteLine();
             terrain.Write(writer);
+            writer.WriteLine("### Dense terrain (1 000 hops along a 1 km chain, capsule probe 0.5 × 1 m)");
+            writer.WriteLine();
+            dense.Write(writer);
         }
 
         static string[] Header(string first) => new[]

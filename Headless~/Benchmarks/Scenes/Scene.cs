@@ -48,8 +48,5 @@ namespace Touchdown.Benchmarks
             World.BuildIndex();
             Truth.Seal();
         }
-
-        /// <summary>A point-probe caster over <see cref="World"/>.</summary>
-        public ReferenceCaster Caster => new ReferenceCaster(World, ProbeShape.Point);
     }
 }

@@ -110,6 +110,40 @@ namespace Touchdown.Benchmarks
             return new Workload(segments.ToString(System.Globalization.CultureInfo.InvariantCulture), scene, launches);
         }
 
+        /// <summary>Length of the dense-terrain chain (world units).</summary>
+        public const double DenseLength = 1000.0;
+
+        /// <summary>Launches per dense-terrain size.</summary>
+        public const int DenseLaunches = 1000;
+
+        /// <summary>The capsule swept over the dense terrain: 0.5 m wide, 1 m tall (world units).</summary>
+        public static readonly ProbeShape DenseProbe = ProbeShape.Capsule(new Vector2(0.5f, 1f));
+
+        /// <summary>
+        /// A 1 km hilly chain of <paramref name="segments"/> equal segments (1 cm each at 100 000) and random hops along all of it,
+        /// swept with <see cref="DenseProbe"/>: the same launches for every size, each starting 0.3–1.5 m clear of the hills.
+        /// </summary>
+        /// <param name="segments">Segments in the chain, ≥ 10.</param>
+        /// <param name="count">How many launches.</param>
+        /// <returns>The workload.</returns>
+        public static Workload ForDenseTerrain(int segments, int count)
+        {
+            var scene = new Scene();
+            Hills.AddTo(scene, segments, DenseLength / segments);
+            scene.Seal();
+            var rng = new SplitMix(0x7F80UL);
+            var launches = new LaunchState[count];
+            for (int i = 0; i < count; i++)
+            {
+                double x = rng.Range(-0.45 * DenseLength, 0.45 * DenseLength);
+                double top = double.NegativeInfinity;
+                for (double u = -1.0; u <= 1.0; u += 0.01)
+                    top = Math.Max(top, Hills.Height(x + u)); // the hills under the capsule and a margin, whatever the sampling
+                launches[i] = Launch(x, top + 0.5 + rng.Range(0.3, 1.5), rng.Range(-5, 5), rng.Range(1, 6));
+            }
+            return new Workload(segments.ToString(System.Globalization.CultureInfo.InvariantCulture), scene, launches, DenseProbe);
+        }
+
         static LaunchState Launch(double x, double y, double vx, double vy) =>
             new LaunchState(new Vector2((float)x, (float)y), new Vector2((float)vx, (float)vy), Gravity);
     }

@@ -20,6 +20,8 @@ namespace Touchdown
         internal bool[] OneSided = new bool[16];
         internal Vector2[] Min = new Vector2[16];
         internal Vector2[] Max = new Vector2[16];
+        internal Vector2[] BoundCenter = new Vector2[16];
+        internal float[] BoundRadius = new float[16];
         internal int Count;
 
         /// <summary>Appends <paramref name="points"/> and returns the index of the first.</summary>
@@ -49,6 +51,8 @@ namespace Touchdown
                 Array.Resize(ref OneSided, capacity);
                 Array.Resize(ref Min, capacity);
                 Array.Resize(ref Max, capacity);
+                Array.Resize(ref BoundCenter, capacity);
+                Array.Resize(ref BoundRadius, capacity);
             }
 
             Vector2 min = Points[first];
@@ -68,6 +72,18 @@ namespace Touchdown
             OneSided[Count] = oneSided;
             Min[Count] = min - new Vector2(pad, pad);
             Max[Count] = max + new Vector2(pad, pad);
+
+            // A bounding circle (box centre, farthest vertex, grown by the radius and the same pad) for the query's
+            // bound on when a probe can first reach a primitive much smaller than itself.
+            Vector2 centre = 0.5f * (min + max);
+            float farthest = 0f;
+            for (int i = 0; i < vertexCount; i++)
+            {
+                farthest = MathF.Max(farthest, Vector2.Distance(Points[first + i], centre));
+            }
+
+            BoundCenter[Count] = centre;
+            BoundRadius[Count] = farthest + pad;
             Count++;
         }
     }

@@ -10,6 +10,13 @@ namespace Touchdown
     /// </summary>
     internal static class ReferenceQuery
     {
+        // Primitives whose bounding circle is below this fraction of the probe's reach get the circle test of MayReach
+        // before the narrow phase (dense terrain: centimetre segments under a metre-sized probe); larger ones gain nothing.
+        private const float k_SmallPrimitive = 0.5f;
+
+        // Below this fraction of the reach, a conservative sweep takes the bounding disc's entry as the primitive's contact.
+        private const float k_TinyPrimitive = 0.05f;
+
         internal static bool Cast(ReferenceWorld world, in ProbeCore probe, in SweepQuery query, out CastHit hit)
         {
             hit = default;
@@ -41,12 +48,16 @@ namespace Touchdown
             Span<float> stackEntry = stackalloc float[PrimitiveBvh.k_StackSize];
             int coreCount = probe.CopyTo(core);
 
+            // The slab tests divide by the sweep's components once per cast, not once per box.
+            var inv = new Vector2(Inverse(d.X), Inverse(d.Y));
+            float reachMax = MathF.Max(reach.X, reach.Y);
+            bool conservative = query.Conservative;
             float bestT = 1f;
             int bestPrimitive = -1;
             Vector2 bestNormal = default, bestPoint = default;
             bool bestInside = false;
             int top = 0;
-            if (SlabEntry(index.NodeMin[0] - reach, index.NodeMax[0] + reach, start, d, bestT, out float rootEntry))
+            if (SlabEntry(index.NodeMin[0] - reach, index.NodeMax[0] + reach, start, inv, bestT, out float rootEntry))
             {
                 stack[top] = 0;
                 stackEntry[top++] = rootEntry;
@@ -56,7 +67,9 @@ namespace Touchdown
             {
                 top--;
                 int node = stack[top];
-                if (stackEntry[top] > bestT)
+                // A node entered after the best hit holds nothing earlier. A conservative sweep wants only the earliest fraction,
+                // not which surface holds it, so it also drops nodes entered exactly at it, and stops at a hit at 0.
+                if (stackEntry[top] > bestT || (conservative && bestPrimitive >= 0 && stackEntry[top] >= bestT))
                 {
                     continue;
                 }
@@ -66,8 +79,8 @@ namespace Touchdown
                 if (count == 0)
                 {
                     // Push the farther child first so the nearer one is swept first and tightens bestT sooner.
-                    bool hitL = SlabEntry(index.NodeMin[first] - reach, index.NodeMax[first] + reach, start, d, bestT, out float tL);
-                    bool hitR = SlabEntry(index.NodeMin[first + 1] - reach, index.NodeMax[first + 1] + reach, start, d, bestT, out float tR);
+                    bool hitL = SlabEntry(index.NodeMin[first] - reach, index.NodeMax[first] + reach, start, inv, bestT, out float tL);
+                    bool hitR = SlabEntry(index.NodeMin[first + 1] - reach, index.NodeMax[first + 1] + reach, start, inv, bestT, out float tR);
                     if (hitL && hitR)
                     {
                         bool leftNearer = tL <= tR;
@@ -89,9 +102,37 @@ namespace Touchdown
                 {
                     int p = index.Order[k];
                     Vector2 lo = store.Min[p] - reach, hi = store.Max[p] + reach;
-                    if (!SlabEntry(lo, hi, start, d, bestT, out _))
+                    if (!SlabEntry(lo, hi, start, inv, bestT, out float primitiveEntry) ||
+                        (conservative && bestPrimitive >= 0 && primitiveEntry >= bestT))
                     {
-                        continue; // the primitive's own box is out of reach: skip the narrow phase
+                        continue; // the primitive's own box is out of reach (or, conservative, reached no earlier than the best hit)
+                    }
+
+                    float bound = store.BoundRadius[p];
+                    if (coreCount <= 2 && bound < k_SmallPrimitive * reachMax)
+                    {
+                        // A primitive much smaller than the probe: first its bounding disc, reached no later than the primitive.
+                        Vector2 centre = store.BoundCenter[p] - start;
+                        if (!DiscEntry(centre, bound + probeRadius, core, coreCount, d, bestT, out float discT) ||
+                            (conservative && bestPrimitive >= 0 && discT >= bestT))
+                        {
+                            continue; // the disc is reached too late or never
+                        }
+
+                        if (conservative && bound < k_TinyPrimitive * reachMax)
+                        {
+                            // A conservative sweep may stand for the probe by any superset: here the probe grown by the disc's
+                            // diameter at most, a small fraction of its size. The disc's entry is then the contact, no later than
+                            // the primitive's own, so the narrow phase is skipped.
+                            Vector2 away = discT * d - centre;
+                            float length = away.Length();
+                            bestT = discT;
+                            bestPrimitive = p;
+                            bestPoint = centre;
+                            bestNormal = length > 0f ? away / length : new Vector2(0f, 1f);
+                            bestInside = discT <= 0f;
+                            continue;
+                        }
                     }
 
                     int n = store.VertexCount[p];
@@ -115,7 +156,7 @@ namespace Touchdown
                     Vector2 front = oneSided ? new Vector2(target[0].Y - target[1].Y, target[1].X - target[0].X) : default;
                     bool mayTouchAtStart = start.X >= lo.X && start.X <= hi.X && start.Y >= lo.Y && start.Y <= hi.Y;
                     if (ConvexSweep.Sweep(
-                            target, n, store.Radius[p], core, coreCount, probeRadius, d, bestT, query.Conservative, oneSided, front,
+                            target, n, store.Radius[p], core, coreCount, probeRadius, d, bestT, conservative, oneSided, front,
                             mayTouchAtStart, scratch, out float t, out Vector2 normal, out Vector2 point, out bool inside) &&
                         (bestPrimitive < 0 || t < bestT || (t == bestT && p < bestPrimitive)))
                     {
@@ -125,6 +166,11 @@ namespace Touchdown
                         bestPoint = point;
                         bestInside = inside;
                     }
+                }
+
+                if (conservative && bestPrimitive >= 0 && bestT <= 0f)
+                {
+                    break; // nothing can be reached before the start
                 }
             }
 
@@ -145,10 +191,6 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// Slab test of the segment start + t·d, t in [0, maxT], against the box: true when they meet, with the entry t.
-        /// A component of d too small to divide by is treated as zero (the segment then never leaves that slab's coordinate).
-        /// </summary>
-        /// <summary>
         /// The part of segment a→b inside the sweep's box (grown by the reach and a margin), relative to the sweep start,
         /// computed in double. A long edge (ground 2000 units wide) has its far ends ~1000 units from the start, where float
         /// relative coordinates are off by ~1e-4 across the edge, enough to miss a crossing; the clipped ends lie within the
@@ -156,7 +198,7 @@ namespace Touchdown
         /// so no contact with the artificial ends can occur and nothing reachable is removed (conservative sweeps stay supersets).
         /// </summary>
         /// <returns>False when the segment misses the box.</returns>
-        static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
+        private static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
         {
             double margin = 0.01 + 0.01 * Math.Max(reach.X, reach.Y);
             double minX = Math.Min(0.0, d.X) - reach.X - margin, maxX = Math.Max(0.0, d.X) + reach.X + margin;
@@ -195,11 +237,80 @@ namespace Touchdown
             return t0 <= t1;
         }
 
-        private static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 d, float maxT, out float entry)
+        /// <summary>
+        /// When a probe (core of 1 or 2 points, rounded) swept along d first comes within <paramref name="radius"/> (disc radius +
+        /// probe radius) of a disc centre c (relative to the sweep start), if at a fraction up to <paramref name="maxT"/>: 0 when
+        /// already within it. The disc contains the primitive, so the primitive is reached no earlier. This is the ray t·d against
+        /// the capsule from a = c + core₀ to b = c + core₁ (the core is symmetric, so c ⊕ −core = c ⊕ core) grown by the radius:
+        /// its entry is on one of the two sides, offset by the radius from the line ab, or on the circle of that radius around a
+        /// or b, whichever the ray meets first. The radius is widened by float noise of the coordinates, so rounding never makes
+        /// the disc look later than it is.
+        /// </summary>
+        private static bool DiscEntry(Vector2 c, float radius, Span<Vector2> core, int coreCount, Vector2 d, float maxT, out float t)
+        {
+            radius += 1e-5f + 4e-6f * (MathF.Abs(c.X) + MathF.Abs(c.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
+            Vector2 a = c + core[0];
+            Vector2 b = coreCount == 1 ? a : c + core[1];
+            Vector2 e = b - a;
+            float ee = Vector2.Dot(e, e);
+            float u = ee > 0f ? Math.Clamp(-Vector2.Dot(a, e) / ee, 0f, 1f) : 0f;
+            float r2 = radius * radius;
+            if ((a + u * e).LengthSquared() <= r2)
+            {
+                t = 0f;
+                return true; // already within reach at the start
+            }
+
+            t = float.PositiveInfinity;
+            float dd = Vector2.Dot(d, d);
+            CircleEntry(a, r2, d, dd, ref t);
+            if (ee > 0f)
+            {
+                CircleEntry(b, r2, d, dd, ref t);
+                // Sides: the origin lies w = −a·n from the line (n the unit normal); it enters the side facing it at
+                // (t·d − a)·n = sign(w)·radius, if that point projects onto the segment.
+                var n = new Vector2(-e.Y, e.X) / MathF.Sqrt(ee);
+                float w = -Vector2.Dot(a, n), dn = Vector2.Dot(d, n);
+                if (MathF.Abs(w) > radius && dn != 0f)
+                {
+                    float ts = ((w > 0f ? radius : -radius) - w) / dn;
+                    float along = Vector2.Dot(ts * d - a, e);
+                    if (ts >= 0f && along >= 0f && along <= ee)
+                    {
+                        t = MathF.Min(t, ts);
+                    }
+                }
+            }
+
+            return t <= maxT;
+        }
+
+        // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r² > 0 (outside), discriminant a·r² − (d × v)²; the entry
+        // root written c / (h + √disc) stays accurate when the ray grazes.
+        private static void CircleEntry(Vector2 v, float r2, Vector2 d, float dd, ref float t)
+        {
+            float h = Vector2.Dot(d, v);
+            float cross = d.X * v.Y - d.Y * v.X;
+            float disc = dd * r2 - cross * cross;
+            if (h > 0f && disc >= 0f)
+            {
+                t = MathF.Min(t, (Vector2.Dot(v, v) - r2) / (h + MathF.Sqrt(disc)));
+            }
+        }
+
+        // 1/component, or 0 for a component too small to divide by (the segment then keeps that coordinate).
+        private static float Inverse(float component) => MathF.Abs(component) < 1e-20f ? 0f : 1f / component;
+
+        /// <summary>
+        /// Slab test of the segment start + t·d, t in [0, maxT], against the box, with inv = 1/d per component computed once per
+        /// cast (0 for a component too small to divide by, which is treated as zero: the segment never leaves that slab's
+        /// coordinate): true when they meet, with the entry t.
+        /// </summary>
+        private static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
         {
             float t0 = 0f, t1 = maxT;
             entry = 0f;
-            if (MathF.Abs(d.X) < 1e-20f)
+            if (inv.X == 0f)
             {
                 if (start.X < min.X || start.X > max.X)
                 {
@@ -208,13 +319,12 @@ namespace Touchdown
             }
             else
             {
-                float inv = 1f / d.X;
-                float ta = (min.X - start.X) * inv, tb = (max.X - start.X) * inv;
+                float ta = (min.X - start.X) * inv.X, tb = (max.X - start.X) * inv.X;
                 t0 = MathF.Max(t0, MathF.Min(ta, tb));
                 t1 = MathF.Min(t1, MathF.Max(ta, tb));
             }
 
-            if (MathF.Abs(d.Y) < 1e-20f)
+            if (inv.Y == 0f)
             {
                 if (start.Y < min.Y || start.Y > max.Y)
                 {
@@ -223,8 +333,7 @@ namespace Touchdown
             }
             else
             {
-                float inv = 1f / d.Y;
-                float ta = (min.Y - start.Y) * inv, tb = (max.Y - start.Y) * inv;
+                float ta = (min.Y - start.Y) * inv.Y, tb = (max.Y - start.Y) * inv.Y;
                 t0 = MathF.Max(t0, MathF.Min(ta, tb));
                 t1 = MathF.Min(t1, MathF.Max(ta, tb));
             }
