@@ -22,6 +22,7 @@ namespace Touchdown.Benchmarks
     public struct Box2DCaster : ISegmentCaster
     {
         const float k_Sigma = 0.01f; // b2_polygonRadius: the smallest target distance b2ShapeCast uses
+        const float k_Tolerance = 0.0025f; // b2ShapeCast's tolerance, 0.5·b2_linearSlop
         readonly Box2DLevel m_Level;
         readonly IntPtr[] m_Found;
         readonly Native.RayHit[] m_Rays;
@@ -115,38 +116,71 @@ namespace Touchdown.Benchmarks
                 Vector2 min = m_Level.Min(i) - reach, max = m_Level.Max(i) + reach;
                 if (!SegmentMeetsBox(min, max, start, d))
                     continue; // the broad phase's fat box was met, the fixture's own (grown by the probe's reach) is not
-                bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
-                if (nearStart)
+                // b2ShapeCast first: a hit at λ > 0 proves the start clear (its first separating plane lay beyond σ); λ = 0 means
+                // touching at the start. Only when it reports nothing and the probe starts within the fixture's reach is
+                // b2Distance asked whether it starts within σ (b2ShapeCast reports no initial overlap).
+                bool cast = B2Geometry.ShapeCast(m_Level.Skinned(i), identity, probe, atStart, d, out Native.CastOutput output);
+                if (cast && output.Lambda > 0f)
                 {
-                    Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
-                    if (gap.Distance <= sigma)
+                    float t = Math.Min(output.Lambda, 1f);
+                    var n = new Vector2(output.Nx, output.Ny);
+                    var point = new Vector2(output.Px, output.Py) - k_Sigma * n; // b2ShapeCast's point lies on A's skin
+                    if (!query.Conservative && (t < best || (t == best && i < bestIndex)))
+                        t = Advance(i, probeCore, start, d, t, sigma, ref n, ref point);
+                    if (t < best || (t == best && i < bestIndex))
                     {
-                        var onSurface = new Vector2(gap.Ax, gap.Ay);
-                        Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
-                        Vector2 normal = gap.Distance > 1e-6f ? away / gap.Distance : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
-                        bool into = Vector2.Dot(normal, d) < -noise || d.LengthSquared() <= noise * noise;
-                        if ((query.Conservative || into) && (0f < best || (best == 0f && i < bestIndex)))
+                        best = t;
+                        bestIndex = i;
+                        bestNormal = n;
+                        bestPoint = point;
+                        bestInside = false;
+                    }
+                    continue;
+                }
+
+                Vector2 onSurface, normal;
+                if (cast)
+                {
+                    // λ = 0: b2ShapeCast converged at the start, within its tolerance of σ: touching now.
+                    normal = new Vector2(output.Nx, output.Ny);
+                    onSurface = new Vector2(output.Px, output.Py) - k_Sigma * normal;
+                }
+                else
+                {
+                    bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
+                    if (!nearStart)
+                        continue;
+                    Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
+                    if (gap.Distance > sigma + 2f * k_Tolerance)
+                        continue; // clear at the start, and b2ShapeCast found no contact
+                    onSurface = new Vector2(gap.Ax, gap.Ay);
+                    Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
+                    normal = gap.Distance > 1e-6f ? away / gap.Distance : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
+                    if (gap.Distance > sigma)
+                    {
+                        // Within b2ShapeCast's tolerance of σ at the start, where it refuses to cast ("initial overlap"): the
+                        // contact is found by advancing along the normal (below).
+                        float t = Advance(i, probeCore, start, d, 0f, sigma, ref normal, ref onSurface);
+                        if (t <= 1f && (t < best || (t == best && i < bestIndex)))
                         {
-                            best = 0f;
+                            best = t;
                             bestIndex = i;
                             bestNormal = normal;
                             bestPoint = onSurface;
-                            bestInside = true;
+                            bestInside = false;
                         }
                         continue;
                     }
                 }
-                if (!B2Geometry.ShapeCast(m_Level.Skinned(i), identity, probe, atStart, d, out Native.CastOutput cast))
-                    continue;
-                float t = Math.Clamp(cast.Lambda, 0f, 1f);
-                if (t < best || (t == best && i < bestIndex))
+
+                bool into = Vector2.Dot(normal, d) < -noise || d.LengthSquared() <= noise * noise;
+                if ((query.Conservative || into) && (0f < best || (best == 0f && i < bestIndex)))
                 {
-                    var n = new Vector2(cast.Nx, cast.Ny);
-                    best = t;
+                    best = 0f;
                     bestIndex = i;
-                    bestNormal = n;
-                    bestPoint = new Vector2(cast.Px, cast.Py) - k_Sigma * n; // b2ShapeCast's point lies on A's skin
-                    bestInside = false;
+                    bestNormal = normal;
+                    bestPoint = onSurface;
+                    bestInside = true;
                 }
             }
 
@@ -154,6 +188,38 @@ namespace Touchdown.Benchmarks
                 return false;
             hit = new CastHit(bestPoint, bestNormal, start + best * d, best, bestIndex + 1, bestInside);
             return true;
+        }
+
+        /// <summary>
+        /// Conservative advancement with <c>b2Distance</c> from fraction <paramref name="t"/> to where the cores of fixture
+        /// <paramref name="i"/> and the probe are σ apart: b2ShapeCast stops anywhere within 0.5·linearSlop of σ and refuses
+        /// to start that close. Each step moves t by (gap − σ) / v_n, v_n the approach speed along the current normal; the gap
+        /// to a convex shape is convex along the sweep, so the steps never pass the contact, and a flat face is reached in one.
+        /// Returns +∞ when the probe turns away first or the contact lies beyond the sweep's end.
+        /// </summary>
+        float Advance(int i, in Native.Proxy probeCore, Vector2 start, Vector2 d, float t, float sigma, ref Vector2 normal, ref Vector2 point)
+        {
+            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
+            for (int iteration = 0; iteration < 8; iteration++)
+            {
+                Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, B2Geometry.Transform(start + t * d));
+                var onSurface = new Vector2(gap.Ax, gap.Ay);
+                if (gap.Distance > 1e-6f)
+                {
+                    normal = (new Vector2(gap.Bx, gap.By) - onSurface) / gap.Distance;
+                    point = onSurface;
+                }
+                float excess = gap.Distance - sigma;
+                if (excess <= 1e-5f)
+                    return t;
+                float approach = -Vector2.Dot(normal, d);
+                if (!(approach > 0f))
+                    return float.PositiveInfinity;
+                t += excess / approach;
+                if (t > 1f)
+                    return float.PositiveInfinity;
+            }
+            return t;
         }
 
         bool Ray(Vector2 from, Vector2 to, out CastHit hit)

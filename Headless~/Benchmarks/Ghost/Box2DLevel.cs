@@ -111,6 +111,29 @@ namespace Touchdown.Benchmarks
         /// <returns>World units.</returns>
         public Vector2 Max(int index) => m_Max[index];
 
+        /// <summary>
+        /// The same geometry as a <see cref="ReferenceWorld"/>: every fixture's core (an edge as a two-sided 2-point chain, a
+        /// polygon by its vertices), surface ids in table order, so it names fixtures as <see cref="Box2DCaster"/> does.
+        /// </summary>
+        /// <returns>A new world, index built.</returns>
+        public unsafe ReferenceWorld ToReferenceWorld()
+        {
+            var world = new ReferenceWorld();
+            Span<Vector2> points = stackalloc Vector2[8];
+            for (int i = 0; i < m_Core.Length; i++)
+            {
+                Native.Proxy p = m_Core[i];
+                for (int k = 0; k < p.Count; k++)
+                    points[k] = new Vector2(p.V[2 * k], p.V[2 * k + 1]);
+                if (p.Count == 2)
+                    world.AddEdgeChain(points.Slice(0, 2));
+                else
+                    world.AddPolygon(points.Slice(0, p.Count));
+            }
+            world.BuildIndex();
+            return world;
+        }
+
         /// <summary>Destroys the Box2D world.</summary>
         public void Dispose() => World.Dispose();
 

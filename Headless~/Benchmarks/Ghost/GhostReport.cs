@@ -45,9 +45,14 @@ namespace Touchdown.Benchmarks
             for (int r = 0; r < s_Radii.Length; r++)
                 shaped[r] = new Box2DCaster(level, ProbeShape.Circle(s_Radii[r]));
             var ray = new Box2DCaster(level, ProbeShape.Point);
+            ReferenceWorld reference = level.ToReferenceWorld();
+            var referenceCasters = new ReferenceCaster[s_Radii.Length];
+            for (int r = 0; r < s_Radii.Length; r++)
+                referenceCasters[r] = new ReferenceCaster(reference, ProbeShape.Circle(s_Radii[r]));
 
             var ghostStep = new int[Flights];
             var result = new LandingResult[Flights];
+            int casterAgree = 0;
             var paperCasts = new Samples();
             var touchdownCasts = new Samples();
             var ghostSteps = new Samples();
@@ -58,12 +63,20 @@ namespace Touchdown.Benchmarks
                 result[i] = LandingSolver.Predict(flights[i].Launch, fixedStep, ref caster);
                 paperCasts.Add(LandingSolver.Predict(flights[i].Launch, paper, ref ray).CastCount);
                 touchdownCasts.Add(result[i].CastCount);
+                LandingResult onReference = LandingSolver.Predict(flights[i].Launch, fixedStep, ref referenceCasters[RadiusIndex(flights[i].Radius)]);
+                if (onReference.HasLanded == result[i].HasLanded && onReference.Step == result[i].Step)
+                    casterAgree++;
+                else if (Environment.GetEnvironmentVariable("TD_GHOST_DEBUG") == "1")
+                    writer.WriteLine($"flight {i}: ghost {ghostStep[i]}, Box2D caster {result[i].Step}, reference caster {onReference.Step}");
+                if (Environment.GetEnvironmentVariable("TD_GHOST_DEBUG") == "1" && result[i].Step != ghostStep[i])
+                    writer.WriteLine($"flight {i}: ghost {ghostStep[i]}, Touchdown {result[i].Step} ({result[i].Status}), radius {flights[i].Radius}, at {flights[i].Launch.Position}, velocity {flights[i].Launch.Velocity}");
                 ghostSteps.Add(ghostStep[i]);
             }
 
             var ghostTicks = Filled(long.MaxValue);
             var touchdownTicks = Filled(long.MaxValue);
             var paperTicks = Filled(long.MaxValue);
+            var referenceTicks = Filled(long.MaxValue);
             for (int rep = 0; rep < Repeats; rep++)
             {
                 for (int i = 0; i < Flights; i++)
@@ -75,6 +88,8 @@ namespace Touchdown.Benchmarks
                     long t1 = Stopwatch.GetTimestamp();
                     LandingSolver.Predict(flights[i].Launch, paper, ref ray);
                     long t2 = Stopwatch.GetTimestamp();
+                    LandingSolver.Predict(flights[i].Launch, fixedStep, ref referenceCasters[RadiusIndex(flights[i].Radius)]);
+                    referenceTicks[i] = Math.Min(referenceTicks[i], Stopwatch.GetTimestamp() - t2);
                     ghostTicks[i] = Math.Min(ghostTicks[i], g);
                     touchdownTicks[i] = Math.Min(touchdownTicks[i], t1 - t0);
                     paperTicks[i] = Math.Min(paperTicks[i], t2 - t1);
@@ -85,6 +100,7 @@ namespace Touchdown.Benchmarks
             var ghostUs = new Samples();
             var touchdownUs = new Samples();
             var paperUs = new Samples();
+            var referenceUs = new Samples();
             var speedup = new Samples();
             var paperSpeedup = new Samples();
             for (int i = 0; i < Flights; i++)
@@ -103,6 +119,7 @@ namespace Touchdown.Benchmarks
                 ghostUs.Add(Micro(ghostTicks[i]));
                 touchdownUs.Add(Micro(touchdownTicks[i]));
                 paperUs.Add(Micro(paperTicks[i]));
+                referenceUs.Add(Micro(referenceTicks[i]));
                 speedup.Add(ghostTicks[i] / (double)touchdownTicks[i]);
                 paperSpeedup.Add(ghostTicks[i] / (double)paperTicks[i]);
             }
@@ -120,6 +137,8 @@ namespace Touchdown.Benchmarks
                 Num(touchdownCasts.Mean) + " casts", MarkdownTable.Int((long)touchdownCasts.Max) + " casts");
             times.Add("(c) Paper, Δt = 0.02 s, Box2D ray casts", Num(paperUs.Median), Num(paperUs.Percentile(0.1)), Num(paperUs.Percentile(0.9)),
                 Num(paperCasts.Mean) + " casts", MarkdownTable.Int((long)paperCasts.Max) + " casts");
+            times.Add("(d) Touchdown fixed-step, reference caster (same cores)", Num(referenceUs.Median), Num(referenceUs.Percentile(0.1)), Num(referenceUs.Percentile(0.9)),
+                Num(touchdownCasts.Mean) + " casts", "–");
             times.Write(writer);
 
             var ratios = new MarkdownTable("Speedup over the ghost (per flight)", "Median", "p10", "p90", "Min");
@@ -134,6 +153,8 @@ namespace Touchdown.Benchmarks
             steps.Add("further off", MarkdownTable.Int(farOff));
             steps.Add("landed in one, not the other", MarkdownTable.Int(landedDiffers));
             steps.Write(writer);
+            writer.WriteLine($"The same fixed-step predictions on the reference caster over the fixtures' cores land in the same step as on the Box2D caster in {casterAgree} of {Flights} flights.");
+            writer.WriteLine();
 
             writer.WriteLine(FormattableString.Invariant(
                 $"ghost-vs-touchdown: flights {Flights}, identical steps {identical}/{Flights}, median speedup {speedup.Median:0.0}x, p10 speedup {speedup.Percentile(0.1):0.0}x"));

@@ -124,12 +124,9 @@ namespace Touchdown
                             // A conservative sweep may stand for the probe by any superset: here the probe grown by the disc's
                             // diameter at most, a small fraction of its size. The disc's entry is then the contact, no later than
                             // the primitive's own, so the narrow phase is skipped.
-                            Vector2 away = discT * d - centre;
-                            float length = away.Length();
                             bestT = discT;
                             bestPrimitive = p;
-                            bestPoint = centre;
-                            bestNormal = length > 0f ? away / length : new Vector2(0f, 1f);
+                            EntryFeatures(centre, centre, discT, d, out bestPoint, out bestNormal);
                             bestInside = discT <= 0f;
                             continue;
                         }
@@ -150,6 +147,23 @@ namespace Touchdown
                         {
                             target[i] = store.Points[firstPoint + i] - start;
                         }
+                    }
+
+                    if (conservative && coreCount == 1 && (n == 2 ? store.Radius[p] == 0f : n == 1))
+                    {
+                        // A round probe against a segment or a circle: the obstacle in configuration space is a capsule (a disc),
+                        // whose entry gives a conservative sweep its fraction in closed form, without the general narrow phase.
+                        Vector2 b = n == 2 ? target[1] : target[0];
+                        if (CapsuleEntry(target[0], b, store.Radius[p] + probeRadius, d, bestT, out float entryT) &&
+                            (bestPrimitive < 0 || entryT < bestT))
+                        {
+                            bestT = entryT;
+                            bestPrimitive = p;
+                            EntryFeatures(target[0], b, entryT, d, out bestPoint, out bestNormal);
+                            bestInside = entryT <= 0f;
+                        }
+
+                        continue;
                     }
 
                     bool oneSided = store.OneSided[p];
@@ -238,19 +252,15 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// When a probe (core of 1 or 2 points, rounded) swept along d first comes within <paramref name="radius"/> (disc radius +
-        /// probe radius) of a disc centre c (relative to the sweep start), if at a fraction up to <paramref name="maxT"/>: 0 when
-        /// already within it. The disc contains the primitive, so the primitive is reached no earlier. This is the ray t·d against
-        /// the capsule from a = c + core₀ to b = c + core₁ (the core is symmetric, so c ⊕ −core = c ⊕ core) grown by the radius:
-        /// its entry is on one of the two sides, offset by the radius from the line ab, or on the circle of that radius around a
-        /// or b, whichever the ray meets first. The radius is widened by float noise of the coordinates, so rounding never makes
-        /// the disc look later than it is.
+        /// The first fraction t in [0, <paramref name="maxT"/>] at which the point t·d comes within <paramref name="radius"/> of
+        /// the segment ab (a = b: a point), 0 when it starts within; coordinates relative to the sweep start. The entry is on one
+        /// of the two sides, offset by the radius from the line ab, or on the circle of that radius around a or b, whichever the
+        /// ray meets first. Float throughout, with the radius widened by float noise of the coordinates, so rounding never
+        /// makes the capsule look later or smaller than it is: a bound for the culling and conservative sweeps only.
         /// </summary>
-        private static bool DiscEntry(Vector2 c, float radius, Span<Vector2> core, int coreCount, Vector2 d, float maxT, out float t)
+        private static bool CapsuleEntry(Vector2 a, Vector2 b, float radius, Vector2 d, float maxT, out float t)
         {
-            radius += 1e-5f + 4e-6f * (MathF.Abs(c.X) + MathF.Abs(c.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
-            Vector2 a = c + core[0];
-            Vector2 b = coreCount == 1 ? a : c + core[1];
+            radius += 1e-5f + 4e-6f * (MathF.Abs(a.X) + MathF.Abs(a.Y) + MathF.Abs(b.X) + MathF.Abs(b.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
             Vector2 e = b - a;
             float ee = Vector2.Dot(e, e);
             float u = ee > 0f ? Math.Clamp(-Vector2.Dot(a, e) / ee, 0f, 1f) : 0f;
@@ -283,6 +293,24 @@ namespace Touchdown
             }
 
             return t <= maxT;
+        }
+
+        /// <summary>
+        /// A bounding-disc (centre c relative to the sweep start) entry for a probe of a 1- or 2-point core: the point t·d
+        /// against the capsule c ⊕ core grown by disc radius + probe radius (the core is symmetric, so c ⊕ −core = c ⊕ core).
+        /// </summary>
+        private static bool DiscEntry(Vector2 c, float radius, Span<Vector2> core, int coreCount, Vector2 d, float maxT, out float t) =>
+            CapsuleEntry(c + core[0], coreCount == 1 ? c + core[0] : c + core[1], radius, d, maxT, out t);
+
+        /// <summary>The conservative hit of a capsule entry at t: the nearest point of segment ab to the probe centre t·d.</summary>
+        private static void EntryFeatures(Vector2 a, Vector2 b, float t, Vector2 d, out Vector2 point, out Vector2 normal)
+        {
+            Vector2 centre = t * d, e = b - a;
+            float ee = Vector2.Dot(e, e);
+            point = ee > 0f ? a + Math.Clamp(Vector2.Dot(centre - a, e) / ee, 0f, 1f) * e : a;
+            Vector2 away = centre - point;
+            float length = away.Length();
+            normal = length > 0f ? away / length : new Vector2(0f, 1f);
         }
 
         // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r² > 0 (outside), discriminant a·r² − (d × v)²; the entry
