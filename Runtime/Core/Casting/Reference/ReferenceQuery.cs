@@ -260,7 +260,7 @@ namespace Touchdown
         /// </summary>
         private static bool CapsuleEntry(Vector2 a, Vector2 b, float radius, Vector2 d, float maxT, out float t)
         {
-            radius += 1e-5f + 4e-6f * (MathF.Abs(a.X) + MathF.Abs(a.Y) + MathF.Abs(b.X) + MathF.Abs(b.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
+            radius += 1e-6f + 2e-6f * (MathF.Abs(a.X) + MathF.Abs(a.Y) + MathF.Abs(b.X) + MathF.Abs(b.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
             Vector2 e = b - a;
             float ee = Vector2.Dot(e, e);
             float u = ee > 0f ? Math.Clamp(-Vector2.Dot(a, e) / ee, 0f, 1f) : 0f;
