@@ -29,6 +29,10 @@ namespace Touchdown.Benchmarks
                     MachineInfo.Write(Console.Out);
                     CastsReport.Write(Console.Out);
                     return 0;
+                case "interleaved":
+                    MachineInfo.Write(Console.Out);
+                    InterleavedReport.Write(Console.Out);
+                    return 0;
                 case "ghost":
                     MachineInfo.Write(Console.Out);
                     return GhostReport.Write(Console.Out);
@@ -37,6 +41,7 @@ namespace Touchdown.Benchmarks
                     Console.WriteLine("  bench [--filter <glob>] [other BenchmarkDotNet options]   time and allocation (all suites by default)");
                     Console.WriteLine("  accuracy                                                   landing error tables (markdown)");
                     Console.WriteLine("  casts                                                      casts, scaling and allocation tables (markdown)");
+                    Console.WriteLine("  interleaved                                                fixed-step vs ghost loop vs analytic, timed back to back per launch");
                     Console.WriteLine("  ghost                                                      Box2D ghost simulation vs Touchdown on Box2D casts (markdown)");
                     return mode == "help" || mode == "--help" ? 0 : 2;
             }

@@ -12,10 +12,12 @@ namespace Touchdown.Benchmarks
     /// <para>
     /// Geometry: a fixture is its core (Box2D's edge or polygon without its 0.01 skin); the solver's contact skin stands for that
     /// skin. <c>b2ShapeCast</c> stops at core distance σ = max(0.01, r_A + r_B − 0.01) with r_A = 0.01, that is σ = probe radius +
-    /// inflation (≥ 0.01), reached by conservative advancement from outside within 0.5·linearSlop: its fraction is never later
-    /// than the true first touch, as a conservative sweep requires. <c>b2ShapeCast</c> reports nothing for shapes within σ at the
-    /// start, so those are found first with <c>b2Distance</c> (cores, no radii) and reported at fraction 0 as
-    /// <see cref="CastHit.StartedInside"/>; an exact sweep keeps them only when the motion goes into them.
+    /// inflation (≥ 0.01), reached by conservative advancement from outside and stopped anywhere within 0.5·linearSlop
+    /// (2.5 mm) of it: never later than the true first touch, as a conservative sweep requires. An exact sweep then advances
+    /// the fraction to σ with <c>b2Distance</c> (<see cref="Advance"/>), so a contact just past the sweep's end is not reported
+    /// inside it. <c>b2ShapeCast</c> reports nothing for shapes that start within its tolerance of σ: those are measured with
+    /// <c>b2Distance</c> (cores, no radii); within σ they are reported at fraction 0 as <see cref="CastHit.StartedInside"/> (an
+    /// exact sweep keeps them only when the motion goes into them), just outside it they are advanced to σ as above.
     /// </para>
     /// Allocation-free per cast (buffers are made once); not thread-safe (the level's buffers are shared).
     /// </summary>
