@@ -12,7 +12,8 @@ namespace Touchdown.Benchmarks
     /// (b) Touchdown's fixed-step model with a <see cref="Box2DCaster"/> sweeping the same circle; (c) the paper's method at
     /// Δt = 0.02 s with Box2D ray casts (a point probe). Each flight is timed <see cref="Repeats"/> times per method, the three
     /// interleaved flight by flight so load on the machine hits them alike, and its fastest run is kept. The last line is the
-    /// summary the issue asks for.
+    /// one-line summary. <c>TD_GHOST_DEBUG=1</c> also prints every flight whose step differs from the ghost's or between the
+    /// two casters.
     /// </summary>
     public static class GhostReport
     {

@@ -113,7 +113,7 @@ namespace Touchdown
                     {
                         // A primitive much smaller than the probe: first its bounding disc, reached no later than the primitive.
                         Vector2 centre = store.BoundCenter[p] - start;
-                        if (!DiscEntry(centre, bound + probeRadius, core, coreCount, d, bestT, out float discT) ||
+                        if (!CapsuleBound.DiscEntry(centre, bound + probeRadius, core, coreCount, d, bestT, out float discT) ||
                             (conservative && bestPrimitive >= 0 && discT >= bestT))
                         {
                             continue; // the disc is reached too late or never
@@ -126,7 +126,7 @@ namespace Touchdown
                             // the primitive's own, so the narrow phase is skipped.
                             bestT = discT;
                             bestPrimitive = p;
-                            EntryFeatures(centre, centre, discT, d, out bestPoint, out bestNormal);
+                            CapsuleBound.Features(centre, centre, discT, d, out bestPoint, out bestNormal);
                             bestInside = discT <= 0f;
                             continue;
                         }
@@ -154,12 +154,12 @@ namespace Touchdown
                         // A round probe against a segment or a circle: the obstacle in configuration space is a capsule (a disc),
                         // whose entry gives a conservative sweep its fraction in closed form, without the general narrow phase.
                         Vector2 b = n == 2 ? target[1] : target[0];
-                        if (CapsuleEntry(target[0], b, store.Radius[p] + probeRadius, d, bestT, out float entryT) &&
+                        if (CapsuleBound.Entry(target[0], b, store.Radius[p] + probeRadius, d, bestT, out float entryT) &&
                             (bestPrimitive < 0 || entryT < bestT))
                         {
                             bestT = entryT;
                             bestPrimitive = p;
-                            EntryFeatures(target[0], b, entryT, d, out bestPoint, out bestNormal);
+                            CapsuleBound.Features(target[0], b, entryT, d, out bestPoint, out bestNormal);
                             bestInside = entryT <= 0f;
                         }
 
@@ -249,81 +249,6 @@ namespace Touchdown
             t0 = Math.Max(t0, ta);
             t1 = Math.Min(t1, tb);
             return t0 <= t1;
-        }
-
-        /// <summary>
-        /// The first fraction t in [0, <paramref name="maxT"/>] at which the point t·d comes within <paramref name="radius"/> of
-        /// the segment ab (a = b: a point), 0 when it starts within; coordinates relative to the sweep start. The entry is on one
-        /// of the two sides, offset by the radius from the line ab, or on the circle of that radius around a or b, whichever the
-        /// ray meets first. Float throughout, with the radius widened by float noise of the coordinates, so rounding never
-        /// makes the capsule look later or smaller than it is: a bound for the culling and conservative sweeps only.
-        /// </summary>
-        private static bool CapsuleEntry(Vector2 a, Vector2 b, float radius, Vector2 d, float maxT, out float t)
-        {
-            radius += 1e-6f + 2e-6f * (MathF.Abs(a.X) + MathF.Abs(a.Y) + MathF.Abs(b.X) + MathF.Abs(b.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
-            Vector2 e = b - a;
-            float ee = Vector2.Dot(e, e);
-            float u = ee > 0f ? Math.Clamp(-Vector2.Dot(a, e) / ee, 0f, 1f) : 0f;
-            float r2 = radius * radius;
-            if ((a + u * e).LengthSquared() <= r2)
-            {
-                t = 0f;
-                return true; // already within reach at the start
-            }
-
-            t = float.PositiveInfinity;
-            float dd = Vector2.Dot(d, d);
-            CircleEntry(a, r2, d, dd, ref t);
-            if (ee > 0f)
-            {
-                CircleEntry(b, r2, d, dd, ref t);
-                // Sides: the origin lies w = −a·n from the line (n the unit normal); it enters the side facing it at
-                // (t·d − a)·n = sign(w)·radius, if that point projects onto the segment.
-                var n = new Vector2(-e.Y, e.X) / MathF.Sqrt(ee);
-                float w = -Vector2.Dot(a, n), dn = Vector2.Dot(d, n);
-                if (MathF.Abs(w) > radius && dn != 0f)
-                {
-                    float ts = ((w > 0f ? radius : -radius) - w) / dn;
-                    float along = Vector2.Dot(ts * d - a, e);
-                    if (ts >= 0f && along >= 0f && along <= ee)
-                    {
-                        t = MathF.Min(t, ts);
-                    }
-                }
-            }
-
-            return t <= maxT;
-        }
-
-        /// <summary>
-        /// A bounding-disc (centre c relative to the sweep start) entry for a probe of a 1- or 2-point core: the point t·d
-        /// against the capsule c ⊕ core grown by disc radius + probe radius (the core is symmetric, so c ⊕ −core = c ⊕ core).
-        /// </summary>
-        private static bool DiscEntry(Vector2 c, float radius, Span<Vector2> core, int coreCount, Vector2 d, float maxT, out float t) =>
-            CapsuleEntry(c + core[0], coreCount == 1 ? c + core[0] : c + core[1], radius, d, maxT, out t);
-
-        /// <summary>The conservative hit of a capsule entry at t: the nearest point of segment ab to the probe centre t·d.</summary>
-        private static void EntryFeatures(Vector2 a, Vector2 b, float t, Vector2 d, out Vector2 point, out Vector2 normal)
-        {
-            Vector2 centre = t * d, e = b - a;
-            float ee = Vector2.Dot(e, e);
-            point = ee > 0f ? a + Math.Clamp(Vector2.Dot(centre - a, e) / ee, 0f, 1f) * e : a;
-            Vector2 away = centre - point;
-            float length = away.Length();
-            normal = length > 0f ? away / length : new Vector2(0f, 1f);
-        }
-
-        // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r² > 0 (outside), discriminant a·r² − (d × v)²; the entry
-        // root written c / (h + √disc) stays accurate when the ray grazes.
-        private static void CircleEntry(Vector2 v, float r2, Vector2 d, float dd, ref float t)
-        {
-            float h = Vector2.Dot(d, v);
-            float cross = d.X * v.Y - d.Y * v.X;
-            float disc = dd * r2 - cross * cross;
-            if (h > 0f && disc >= 0f)
-            {
-                t = MathF.Min(t, (Vector2.Dot(v, v) - r2) / (h + MathF.Sqrt(disc)));
-            }
         }
 
         // 1/component, or 0 for a component too small to divide by (the segment then keeps that coordinate).
