@@ -10,6 +10,13 @@ namespace Touchdown
     /// </summary>
     internal static class ReferenceQuery
     {
+        // Primitives whose bounding circle is below this fraction of the probe's reach get the circle test of MayReach
+        // before the narrow phase (dense terrain: centimetre segments under a metre-sized probe); larger ones gain nothing.
+        private const float k_SmallPrimitive = 0.5f;
+
+        // Below this fraction of the reach, a conservative sweep takes the bounding disc's entry as the primitive's contact.
+        private const float k_TinyPrimitive = 0.05f;
+
         internal static bool Cast(ReferenceWorld world, in ProbeCore probe, in SweepQuery query, out CastHit hit)
         {
             hit = default;
@@ -41,12 +48,16 @@ namespace Touchdown
             Span<float> stackEntry = stackalloc float[PrimitiveBvh.k_StackSize];
             int coreCount = probe.CopyTo(core);
 
+            // The slab tests divide by the sweep's components once per cast, not once per box.
+            var inv = new Vector2(Inverse(d.X), Inverse(d.Y));
+            float reachMax = MathF.Max(reach.X, reach.Y);
+            bool conservative = query.Conservative;
             float bestT = 1f;
             int bestPrimitive = -1;
             Vector2 bestNormal = default, bestPoint = default;
             bool bestInside = false;
             int top = 0;
-            if (SlabEntry(index.NodeMin[0] - reach, index.NodeMax[0] + reach, start, d, bestT, out float rootEntry))
+            if (SlabEntry(index.NodeMin[0] - reach, index.NodeMax[0] + reach, start, inv, bestT, out float rootEntry))
             {
                 stack[top] = 0;
                 stackEntry[top++] = rootEntry;
@@ -56,7 +67,9 @@ namespace Touchdown
             {
                 top--;
                 int node = stack[top];
-                if (stackEntry[top] > bestT)
+                // A node entered after the best hit holds nothing earlier. A conservative sweep wants only the earliest fraction,
+                // not which surface holds it, so it also drops nodes entered exactly at it, and stops at a hit at 0.
+                if (stackEntry[top] > bestT || (conservative && bestPrimitive >= 0 && stackEntry[top] >= bestT))
                 {
                     continue;
                 }
@@ -66,8 +79,8 @@ namespace Touchdown
                 if (count == 0)
                 {
                     // Push the farther child first so the nearer one is swept first and tightens bestT sooner.
-                    bool hitL = SlabEntry(index.NodeMin[first] - reach, index.NodeMax[first] + reach, start, d, bestT, out float tL);
-                    bool hitR = SlabEntry(index.NodeMin[first + 1] - reach, index.NodeMax[first + 1] + reach, start, d, bestT, out float tR);
+                    bool hitL = SlabEntry(index.NodeMin[first] - reach, index.NodeMax[first] + reach, start, inv, bestT, out float tL);
+                    bool hitR = SlabEntry(index.NodeMin[first + 1] - reach, index.NodeMax[first + 1] + reach, start, inv, bestT, out float tR);
                     if (hitL && hitR)
                     {
                         bool leftNearer = tL <= tR;
@@ -89,9 +102,34 @@ namespace Touchdown
                 {
                     int p = index.Order[k];
                     Vector2 lo = store.Min[p] - reach, hi = store.Max[p] + reach;
-                    if (!SlabEntry(lo, hi, start, d, bestT, out _))
+                    if (!SlabEntry(lo, hi, start, inv, bestT, out float primitiveEntry) ||
+                        (conservative && bestPrimitive >= 0 && primitiveEntry >= bestT))
                     {
-                        continue; // the primitive's own box is out of reach: skip the narrow phase
+                        continue; // the primitive's own box is out of reach (or, conservative, reached no earlier than the best hit)
+                    }
+
+                    float bound = store.BoundRadius[p];
+                    if (coreCount <= 2 && bound < k_SmallPrimitive * reachMax)
+                    {
+                        // A primitive much smaller than the probe: first its bounding disc, reached no later than the primitive.
+                        Vector2 centre = store.BoundCenter[p] - start;
+                        if (!CapsuleBound.DiscEntry(centre, bound + probeRadius, core, coreCount, d, bestT, out float discT) ||
+                            (conservative && bestPrimitive >= 0 && discT >= bestT))
+                        {
+                            continue; // the disc is reached too late or never
+                        }
+
+                        if (conservative && bound < k_TinyPrimitive * reachMax)
+                        {
+                            // A conservative sweep may stand for the probe by any superset: here the probe grown by the disc's
+                            // diameter at most, a small fraction of its size. The disc's entry is then the contact, no later than
+                            // the primitive's own, so the narrow phase is skipped.
+                            bestT = discT;
+                            bestPrimitive = p;
+                            CapsuleBound.Features(centre, centre, discT, d, out bestPoint, out bestNormal);
+                            bestInside = discT <= 0f;
+                            continue;
+                        }
                     }
 
                     int n = store.VertexCount[p];
@@ -111,11 +149,28 @@ namespace Touchdown
                         }
                     }
 
+                    if (conservative && coreCount == 1 && (n == 2 ? store.Radius[p] == 0f : n == 1))
+                    {
+                        // A round probe against a segment or a circle: the obstacle in configuration space is a capsule (a disc),
+                        // whose entry gives a conservative sweep its fraction in closed form, without the general narrow phase.
+                        Vector2 b = n == 2 ? target[1] : target[0];
+                        if (CapsuleBound.Entry(target[0], b, store.Radius[p] + probeRadius, d, bestT, out float entryT) &&
+                            (bestPrimitive < 0 || entryT < bestT))
+                        {
+                            bestT = entryT;
+                            bestPrimitive = p;
+                            CapsuleBound.Features(target[0], b, entryT, d, out bestPoint, out bestNormal);
+                            bestInside = entryT <= 0f;
+                        }
+
+                        continue;
+                    }
+
                     bool oneSided = store.OneSided[p];
                     Vector2 front = oneSided ? new Vector2(target[0].Y - target[1].Y, target[1].X - target[0].X) : default;
                     bool mayTouchAtStart = start.X >= lo.X && start.X <= hi.X && start.Y >= lo.Y && start.Y <= hi.Y;
                     if (ConvexSweep.Sweep(
-                            target, n, store.Radius[p], core, coreCount, probeRadius, d, bestT, query.Conservative, oneSided, front,
+                            target, n, store.Radius[p], core, coreCount, probeRadius, d, bestT, conservative, oneSided, front,
                             mayTouchAtStart, scratch, out float t, out Vector2 normal, out Vector2 point, out bool inside) &&
                         (bestPrimitive < 0 || t < bestT || (t == bestT && p < bestPrimitive)))
                     {
@@ -125,6 +180,11 @@ namespace Touchdown
                         bestPoint = point;
                         bestInside = inside;
                     }
+                }
+
+                if (conservative && bestPrimitive >= 0 && bestT <= 0f)
+                {
+                    break; // nothing can be reached before the start
                 }
             }
 
@@ -145,10 +205,6 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// Slab test of the segment start + t·d, t in [0, maxT], against the box: true when they meet, with the entry t.
-        /// A component of d too small to divide by is treated as zero (the segment then never leaves that slab's coordinate).
-        /// </summary>
-        /// <summary>
         /// The part of segment a→b inside the sweep's box (grown by the reach and a margin), relative to the sweep start,
         /// computed in double. A long edge (ground 2000 units wide) has its far ends ~1000 units from the start, where float
         /// relative coordinates are off by ~1e-4 across the edge, enough to miss a crossing; the clipped ends lie within the
@@ -156,7 +212,7 @@ namespace Touchdown
         /// so no contact with the artificial ends can occur and nothing reachable is removed (conservative sweeps stay supersets).
         /// </summary>
         /// <returns>False when the segment misses the box.</returns>
-        static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
+        private static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
         {
             double margin = 0.01 + 0.01 * Math.Max(reach.X, reach.Y);
             double minX = Math.Min(0.0, d.X) - reach.X - margin, maxX = Math.Max(0.0, d.X) + reach.X + margin;
@@ -195,11 +251,19 @@ namespace Touchdown
             return t0 <= t1;
         }
 
-        private static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 d, float maxT, out float entry)
+        // 1/component, or 0 for a component too small to divide by (the segment then keeps that coordinate).
+        private static float Inverse(float component) => MathF.Abs(component) < 1e-20f ? 0f : 1f / component;
+
+        /// <summary>
+        /// Slab test of the segment start + t·d, t in [0, maxT], against the box, with inv = 1/d per component computed once per
+        /// cast (0 for a component too small to divide by, which is treated as zero: the segment never leaves that slab's
+        /// coordinate): true when they meet, with the entry t.
+        /// </summary>
+        private static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
         {
             float t0 = 0f, t1 = maxT;
             entry = 0f;
-            if (MathF.Abs(d.X) < 1e-20f)
+            if (inv.X == 0f)
             {
                 if (start.X < min.X || start.X > max.X)
                 {
@@ -208,13 +272,12 @@ namespace Touchdown
             }
             else
             {
-                float inv = 1f / d.X;
-                float ta = (min.X - start.X) * inv, tb = (max.X - start.X) * inv;
+                float ta = (min.X - start.X) * inv.X, tb = (max.X - start.X) * inv.X;
                 t0 = MathF.Max(t0, MathF.Min(ta, tb));
                 t1 = MathF.Min(t1, MathF.Max(ta, tb));
             }
 
-            if (MathF.Abs(d.Y) < 1e-20f)
+            if (inv.Y == 0f)
             {
                 if (start.Y < min.Y || start.Y > max.Y)
                 {
@@ -223,8 +286,7 @@ namespace Touchdown
             }
             else
             {
-                float inv = 1f / d.Y;
-                float ta = (min.Y - start.Y) * inv, tb = (max.Y - start.Y) * inv;
+                float ta = (min.Y - start.Y) * inv.Y, tb = (max.Y - start.Y) * inv.Y;
                 t0 = MathF.Max(t0, MathF.Min(ta, tb));
                 t1 = MathF.Min(t1, MathF.Max(ta, tb));
             }
