@@ -93,17 +93,26 @@ namespace Touchdown.Cli.Tests
         public void Legs_StepEdgeScene_EachFootOnTheGroundUnderIt()
         {
             XDocument svg = XDocument.Parse(CliRun.Of("legs").Stdout);
-            XElement panel = Panels(svg)[2]; // step edge: ledge y = 0.4 left of x = 1.2, ground y = 0 right of it
+            XElement panel = Panels(svg)[2]; // step edge: ledge y = 0.15 left of x = 1.2, ground y = 0 right of it
 
             foreach (string leg in new[] { "front", "back" })
             {
                 XElement foot = panel.Descendants(s_Svg + "circle").Single(e => (string)e.Attribute("class") == "foot-target" && (string)e.Attribute("data-leg") == leg);
                 double x = Number(foot, "data-x"), y = Number(foot, "data-y");
-                Assert.That(y, Is.EqualTo(x < 1.2 ? 0.4 : 0.0).Within(1e-5), leg + " foot at x = " + x);
+                Assert.That(y, Is.EqualTo(x < 1.2 ? 0.15 : 0.0).Within(1e-5), leg + " foot at x = " + x);
             }
             double front = Number(panel.Descendants(s_Svg + "circle").Single(e => (string)e.Attribute("class") == "foot-target"
                 && (string)e.Attribute("data-leg") == "front"), "data-x");
             Assert.That(front, Is.GreaterThan(1.2), "the front foot reaches past the edge, for the lower ground");
+        }
+
+        [Test]
+        public void Legs_BuiltInScenes_EveryFootReachesItsTargetAtTouchdown()
+        {
+            // The built-in scenes illustrate the rig planting both feet; a leg sent beyond its reach is drawn with an
+            // "out of reach" mark, which none of them may need.
+            string svg = CliRun.Of("legs").Stdout;
+            Assert.That(svg, Does.Not.Contain("out of reach"));
         }
 
         [Test]

@@ -30,7 +30,7 @@ namespace Touchdown.Cli
     ""gravity"": [0, -9.81],
     ""fixedDeltaTime"": 0.02,
     ""body"": {""position"": [0, 2.3], ""velocity"": [1.4, 2.6], ""shape"": {""type"": ""capsule"", ""size"": [0.5, 1.6]}},
-    ""terrain"": [{""type"": ""edge-chain"", ""points"": [[-2, 0.4], [1.2, 0.4], [1.2, 0], [6, 0]]}],
+    ""terrain"": [{""type"": ""edge-chain"", ""points"": [[-2, 0.15], [1.2, 0.15], [1.2, 0], [6, 0]]}],
     ""predictor"": {""timeStep"": 0.02, ""maxSteps"": 300}
   }
 ]}";
