@@ -24,6 +24,7 @@ namespace Touchdown.Benchmarks
         public const int Repeats = 5;
 
         static readonly float[] s_Radii = { 0.15f, 0.25f, 0.35f, 0.5f };
+        const float k_PolygonSkin = 0.01f; // b2_polygonRadius: the skin of every edge and polygon in the level
 
         /// <summary>Runs the benchmark and writes its tables; the last line is the summary.</summary>
         /// <param name="writer">Destination.</param>
@@ -38,18 +39,24 @@ namespace Touchdown.Benchmarks
 
             using var level = new Box2DLevel();
             GhostFlight[] flights = MakeFlights(level);
+            // Box2D's rules see only the sum of the two radii: a circle of radius r against an edge or polygon (skin 0.01)
+            // touches at core distance r + 0.01. The fixed-step model takes that sum as the probe's radius plus its contact
+            // skin, and the skin is also where the time-of-impact target comes from (max(slop, skin − 3·slop)): so the
+            // circle is described as radius r − 0.01 with a skin of 0.02, as the conformance suite does
+            // (Documentation~/how-it-works.md, "When the engine registers the contact").
             PredictionSettings fixedStep = Contenders.Settings(Contender.FixedStep);
+            fixedStep.ContactOffset = 2f * k_PolygonSkin;
             PredictionSettings paper = Contenders.Settings(Contender.Paper_20ms);
             float h = fixedStep.FixedDeltaTime;
             int maxSteps = fixedStep.EffectiveSteps;
             var shaped = new Box2DCaster[s_Radii.Length];
             for (int r = 0; r < s_Radii.Length; r++)
-                shaped[r] = new Box2DCaster(level, ProbeShape.Circle(s_Radii[r]));
+                shaped[r] = new Box2DCaster(level, ProbeShape.Circle(s_Radii[r] - k_PolygonSkin));
             var ray = new Box2DCaster(level, ProbeShape.Point);
             ReferenceWorld reference = level.ToReferenceWorld();
             var referenceCasters = new ReferenceCaster[s_Radii.Length];
             for (int r = 0; r < s_Radii.Length; r++)
-                referenceCasters[r] = new ReferenceCaster(reference, ProbeShape.Circle(s_Radii[r]));
+                referenceCasters[r] = new ReferenceCaster(reference, ProbeShape.Circle(s_Radii[r] - k_PolygonSkin));
 
             var ghostStep = new int[Flights];
             var result = new LandingResult[Flights];
