@@ -8,7 +8,7 @@ namespace Touchdown.Cli
     internal static class Commands
     {
         /// <summary>The commands, in the order the help lists them.</summary>
-        public static readonly string[] Names = { "predict", "draw", "legs" };
+        public static readonly string[] Names = { "predict", "plan", "draw", "legs" };
 
         public static RootCommand Build(CliStreams io)
         {
@@ -23,6 +23,16 @@ namespace Touchdown.Cli
             predict.SetAction(r => PredictCommand.Execute(
                 r.GetValue(scenario), r.GetValue(model), RunOptionParser.Parse(r.GetValue(step), r.GetValue(maxSteps)), io));
             root.Add(predict);
+
+            Argument<string> planScenario = ScenarioArgument("omit it for the built-in demo scene");
+            var planModel = new Option<string>("--model", "-m") { Description = "Motion model: fixed-step (default; replays Unity's physics), analytic or paper." };
+            var planStep = new Option<string>("--step") { Description = "Seconds; replaces the model's step (fixedDeltaTime for fixed-step, predictor.timeStep otherwise)." };
+            var planMaxSteps = new Option<string>("--max-steps") { Description = "Replaces predictor.maxSteps." };
+            var plan = new Command("plan", "Prints, for each scenario's target, the launch velocity that lands on it (JSON on stdout).")
+                { planScenario, planModel, planStep, planMaxSteps };
+            plan.SetAction(r => PlanCommand.Execute(
+                r.GetValue(planScenario), r.GetValue(planModel), RunOptionParser.Parse(r.GetValue(planStep), r.GetValue(planMaxSteps)), io));
+            root.Add(plan);
 
             Argument<string> drawScenario = ScenarioArgument("omit it for the built-in demo scene");
             Option<string> output = OutputOption();

@@ -14,8 +14,9 @@ namespace Touchdown.Cli
             ScenarioFile scenarios = ScenarioSource.Open(file, io.Stdin, DemoScene.Json, ScenarioSource.DemoName);
             var panels = new List<ScenePanel>(System.Math.Min(scenarios.Count, FigureWriter.MaxPanels + 1));
             bool rejected = false;
-            foreach (ScenarioEntry entry in scenarios.Entries())
+            foreach (ScenarioEntry scenario in scenarios.Entries())
             {
+                ScenarioEntry entry = Needs.Velocity(scenario, "draw");
                 var panel = new ScenePanel { Entry = entry };
                 if (!entry.IsValid)
                 {
@@ -24,8 +25,9 @@ namespace Touchdown.Cli
                 }
                 else if (panels.Count < FigureWriter.MaxPanels)
                 {
+                    // A scenario with a target is drawn as its plan: each model's planned arc.
                     foreach (MotionModel model in Names.Models)
-                        panel.Runs.Add(PredictionRunner.Run(entry, model, options));
+                        panel.Runs.Add(entry.Scenario.Target != null ? PlanRunner.Run(entry, model, options, true) : PredictionRunner.Run(entry, model, options));
                 }
                 else
                 {

@@ -14,8 +14,9 @@ namespace Touchdown.Cli
             bool rejected = false;
             using (var output = new PredictionJson(io.Stdout, scenarios.Source))
             {
-                foreach (ScenarioEntry entry in scenarios.Entries())
+                foreach (ScenarioEntry scenario in scenarios.Entries())
                 {
+                    ScenarioEntry entry = Needs.Velocity(scenario, "predict");
                     if (!entry.IsValid)
                     {
                         io.Stderr.WriteLine(InputException.OneLine(scenarios.Source) + ": " + entry.Error);

@@ -10,7 +10,9 @@ namespace Touchdown.Cli
             var body = new BodySpec
             {
                 Position = m.Position,
-                Velocity = m.Velocity,
+                Velocity = m.Velocity ?? System.Numerics.Vector2.Zero,
+                HasVelocity = m.Velocity.HasValue,
+                Material = Materials.Of(m.Friction, m.Restitution, path),
                 GravityScale = m.GravityScale ?? plain.GravityScale,
                 LinearDamping = Range.Check(m.LinearDamping ?? plain.LinearDamping, JsonPathText.Member(path, "linearDamping"), 0f,
                     PredictionLimits.MaxLinearDamping, "a damping (per second)"),

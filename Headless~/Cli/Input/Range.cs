@@ -39,6 +39,14 @@ namespace Touchdown.Cli
             return point;
         }
 
+        /// <summary>A velocity whose components lie within ±<see cref="ReferenceWorld.MaxCoordinate"/> world units per second.</summary>
+        public static System.Numerics.Vector2 Speed(System.Numerics.Vector2 velocity, string path)
+        {
+            Check(velocity.X, JsonPathText.Index(path, 0), -ReferenceWorld.MaxCoordinate, ReferenceWorld.MaxCoordinate, "a speed (world units per second)");
+            Check(velocity.Y, JsonPathText.Index(path, 1), -ReferenceWorld.MaxCoordinate, ReferenceWorld.MaxCoordinate, "a speed (world units per second)");
+            return velocity;
+        }
+
         public static string Format(float value) => value.ToString("R", CultureInfo.InvariantCulture);
 
         public static string Format(int value) => value.ToString(CultureInfo.InvariantCulture);

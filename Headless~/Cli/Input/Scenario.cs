@@ -30,6 +30,12 @@ namespace Touchdown.Cli
         /// <summary><c>predictor.maxTime</c> (seconds); <see cref="PredictionLimits.MaxPredictionTime"/> when absent, so only maxSteps limits the search.</summary>
         public float MaxTime;
 
+        /// <summary><c>predictor.bounces</c>: contacts followed past the first (0 = the first contact only).</summary>
+        public int Bounces;
+
+        /// <summary>The plan's target, or null when the scenario has none.</summary>
+        public PlanTarget Target;
+
         /// <summary>Contact skin (world units).</summary>
         public float ContactOffset;
 

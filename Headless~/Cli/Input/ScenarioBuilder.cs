@@ -35,6 +35,11 @@ namespace Touchdown.Cli
             if (s.MaxSteps < PredictionLimits.MinSteps || s.MaxSteps > PredictionLimits.MaxSteps)
                 throw new InputException(At(predictorPath, "maxSteps"), "expected an integer in [" + Range.Format(PredictionLimits.MinSteps) + ", "
                     + Range.Format(PredictionLimits.MaxSteps) + "], got " + Range.Format(s.MaxSteps));
+            s.Bounces = predictor.Bounces ?? 0;
+            if (s.Bounces < 0 || s.Bounces > BounceSettings.MaxContactsLimit - 1)
+                throw new InputException(At(predictorPath, "bounces"), "expected an integer in [0, " + Range.Format(BounceSettings.MaxContactsLimit - 1)
+                    + "], got " + Range.Format(s.Bounces));
+            if (m.Target != null) s.Target = TargetBuilder.Build(m.Target, At(path, "target"));
             // Without maxTime only maxSteps limits the search: the core's longest window.
             s.MaxTime = PredictionLimits.MaxPredictionTime;
             if (predictor.MaxTime.HasValue)

@@ -12,7 +12,7 @@ namespace Touchdown.Cli
         public Scenario Scenario;
 
         /// <summary>The terrain as reference-caster geometry; null when rejected.</summary>
-        public ReferenceWorld World;
+        public SceneGeometry World;
 
         /// <summary>The one-line message (JSON path first) when rejected; null when valid.</summary>
         public string Error;

@@ -27,7 +27,7 @@ namespace Touchdown.Cli
                 }
                 if (model == null) throw new InputException(path, "expected a scenario (an object), got null");
                 entry.Scenario = ScenarioBuilder.Build(model, index);
-                entry.World = SceneWorld.Build(entry.Scenario);
+                entry.World = SceneGeometry.Build(entry.Scenario);
             }
             catch (InputException e)
             {

@@ -8,12 +8,22 @@ namespace Touchdown.Cli
         /// <summary>Most vertices of a polygon, as in Unity's physics (Box2D's b2_maxPolygonVertices) and the reference casters.</summary>
         public const int MaxPolygonVertices = 8;
 
+        /// <summary>Fastest turn accepted (degrees per second): a full turn per physics step at 100 Hz and more is no platform.</summary>
+        const float k_MaxAngularVelocity = 36000f;
+
         public static TerrainSpec Build(TerrainModel m, string path)
         {
             var fields = new FieldSet(path, "a " + m.Type + " terrain shape");
             fields.Add("points", m.Points != null).Add("twoSided", m.TwoSided.HasValue).Add("center", m.Center.HasValue)
                 .Add("size", m.Size.HasValue).Add("angle", m.Angle.HasValue).Add("radius", m.Radius.HasValue);
-            var shape = new TerrainSpec { Path = path };
+            var shape = new TerrainSpec
+            {
+                Path = path,
+                Material = Materials.Of(m.Friction, m.Restitution, path),
+                Velocity = Range.Speed(m.Velocity ?? Vector2.Zero, JsonPathText.Member(path, "velocity")),
+                AngularVelocity = Range.Check(m.AngularVelocity ?? 0f, JsonPathText.Member(path, "angularVelocity"), -k_MaxAngularVelocity,
+                    k_MaxAngularVelocity, "an angular velocity (degrees per second)"),
+            };
             switch (m.Type)
             {
                 case "edge-chain":
@@ -45,7 +55,21 @@ namespace Touchdown.Cli
                     throw new InputException(JsonPathText.Member(path, "type"),
                         "unknown terrain type \"" + m.Type + "\" (expected edge-chain, box, circle or polygon)");
             }
+            shape.Pivot = Pivot(shape);
             return shape;
+        }
+
+        /// <summary>What a moving shape turns about: a box's or circle's centre, else the middle of its points' bounds.</summary>
+        static Vector2 Pivot(TerrainSpec shape)
+        {
+            if (shape.Kind == TerrainKind.Box || shape.Kind == TerrainKind.Circle) return shape.Center;
+            Vector2 min = shape.Points[0], max = shape.Points[0];
+            foreach (Vector2 p in shape.Points)
+            {
+                min = Vector2.Min(min, p);
+                max = Vector2.Max(max, p);
+            }
+            return (min + max) / 2;
         }
 
         /// <summary>

@@ -26,6 +26,21 @@ namespace Touchdown.Cli
 
         public float Radius;
 
+        /// <summary>The surface's friction and bounciness (Unity's default material unless given).</summary>
+        public SurfaceMaterial Material = SurfaceMaterial.Default;
+
+        /// <summary>Linear velocity (world units per second); zero for static terrain.</summary>
+        public Vector2 Velocity;
+
+        /// <summary>Angular velocity about <see cref="Pivot"/> (degrees per second, counter-clockwise).</summary>
+        public float AngularVelocity;
+
+        /// <summary>The shape's centre at the start, which it turns about: a box's or circle's centre, the middle of a chain's or polygon's bounds.</summary>
+        public Vector2 Pivot;
+
+        /// <summary>True when the shape moves during the flight.</summary>
+        public bool Moves => Velocity != Vector2.Zero || AngularVelocity != 0f;
+
         /// <summary>The JSON <c>type</c> name of <see cref="Kind"/>.</summary>
         public static string TypeName(TerrainKind kind)
         {

@@ -66,7 +66,7 @@ namespace Touchdown.Cli
         static LegFrame Pose(ScenarioEntry entry, in LandingResult result, Vector2 gravity, Vector2 centre, Vector2 offset,
             float timeToLand, float facing, float crouch, bool reach)
         {
-            LegFrame frame = LegRig.Pose(entry.World, result, gravity, centre + offset, LegRig.FigureHalfHeight, timeToLand, facing, crouch, reach);
+            LegFrame frame = LegRig.Pose(entry.World.Static, result, gravity, centre + offset, LegRig.FigureHalfHeight, timeToLand, facing, crouch, reach);
             frame.BodyCentre = centre;
             return frame;
         }

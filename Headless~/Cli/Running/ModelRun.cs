@@ -15,6 +15,15 @@ namespace Touchdown.Cli
         public int PathCount;
         public bool PathTruncated;
 
+        /// <summary>The contact sequence when the scenario asks for bounces; null otherwise.</summary>
+        public BounceRun Bounces;
+
+        /// <summary>The jump plan when the run was planned (<c>plan</c>, or <c>draw</c> of a scenario with a target); null otherwise.</summary>
+        public JumpPlan? Plan;
+
+        /// <summary>A blocked plan's arc past what blocks it, as it would fly through (for drawing); null otherwise.</summary>
+        public Vector2[] BlockedPath;
+
         /// <summary>The step this run used (seconds): the model's active step.</summary>
         public float Step => Settings.ActiveStep;
 

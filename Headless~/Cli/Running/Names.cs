@@ -49,6 +49,39 @@ namespace Touchdown.Cli
             }
         }
 
+        public static string Of(JumpPlanStatus status)
+        {
+            switch (status)
+            {
+                case JumpPlanStatus.Found: return "found";
+                case JumpPlanStatus.Blocked: return "blocked";
+                case JumpPlanStatus.Unreachable: return "unreachable";
+                case JumpPlanStatus.InvalidLaunch: return "invalid-launch";
+                case JumpPlanStatus.InvalidSettings: return "invalid-settings";
+                case JumpPlanStatus.UnsupportedProbe: return "unsupported-probe";
+                default: return "none";
+            }
+        }
+
+        public static string Of(BounceStatus status)
+        {
+            switch (status)
+            {
+                case BounceStatus.MaxContacts: return "max-contacts";
+                case BounceStatus.AtRest: return "at-rest";
+                case BounceStatus.Sliding: return "sliding";
+                case BounceStatus.TimeLimit: return "time-limit";
+                case BounceStatus.BufferFull: return "buffer-full";
+                case BounceStatus.StartedInside: return "started-inside";
+                case BounceStatus.InvalidSettings: return "invalid-settings";
+                case BounceStatus.InvalidLaunch: return "invalid-launch";
+                case BounceStatus.UnsupportedProbe: return "unsupported-probe";
+                case BounceStatus.LeftWorld: return "left-world";
+                case BounceStatus.Stationary: return "stationary";
+                default: return "none";
+            }
+        }
+
         public static string Of(CollisionDetection mode) => mode == CollisionDetection.Discrete ? "discrete" : "continuous";
 
         public static string Of(SurfaceKind surface)

@@ -5,7 +5,8 @@ namespace Touchdown.Cli
 {
     /// <summary>
     /// Maps a scenario onto the core's <see cref="LaunchState"/> and <see cref="PredictionSettings"/> and calls
-    /// <see cref="LandingSolver"/> with a <see cref="ReferenceCaster"/>. Nothing here predicts anything itself.
+    /// <see cref="LandingSolver"/> (and <see cref="BounceSolver"/> for bounces) with the reference casters over the static
+    /// terrain and the movers. Nothing here predicts anything itself.
     /// </summary>
     internal static class PredictionRunner
     {
@@ -29,23 +30,28 @@ namespace Touchdown.Cli
             return settings;
         }
 
-        public static LaunchState LaunchFor(Scenario s) =>
-            new LaunchState(s.Body.Position, s.Body.Velocity, s.Gravity, s.Body.GravityScale, s.Body.LinearDamping);
+        public static LaunchState LaunchFor(Scenario s) => LaunchFor(s, s.Body.Velocity);
+
+        public static LaunchState LaunchFor(Scenario s, Vector2 velocity) =>
+            new LaunchState(s.Body.Position, velocity, s.Gravity, s.Body.GravityScale, s.Body.LinearDamping);
 
         /// <summary>Predicts <paramref name="entry"/> with <paramref name="model"/>, keeping the path walked (for drawing).</summary>
         public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options) => Run(entry, model, options, true);
 
         /// <summary>As <see cref="Run(ScenarioEntry, MotionModel, RunOptions)"/>; without <paramref name="keepPath"/> no path buffer is allocated.</summary>
-        public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options, bool keepPath)
+        public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options, bool keepPath) =>
+            Run(entry, model, options, keepPath, entry.Scenario.Body.Velocity);
+
+        /// <summary>As <see cref="Run(ScenarioEntry, MotionModel, RunOptions, bool)"/> with the launch velocity given (a plan's).</summary>
+        public static ModelRun Run(ScenarioEntry entry, MotionModel model, RunOptions options, bool keepPath, Vector2 velocity)
         {
             Scenario s = entry.Scenario;
             PredictionSettings settings = SettingsFor(s, model, options);
-            LaunchState launch = LaunchFor(s);
-            var caster = new ReferenceCaster(entry.World, s.Body.Shape);
-            int capacity = !keepPath ? 0 : settings.Validate() == SettingsProblem.None ? settings.EffectiveSteps + 2 : 2;
-            var path = new Vector2[capacity];
+            LaunchState launch = LaunchFor(s, velocity);
+            MovingTerrainCaster<ReferenceCaster> caster = entry.World.Caster(s.Body.Shape);
+            var path = new Vector2[PathCapacity(settings, keepPath)];
             LandingResult result = LandingSolver.Predict(launch, settings, ref caster, path.AsSpan(), out int count, out bool truncated);
-            return new ModelRun
+            var run = new ModelRun
             {
                 Model = model,
                 Settings = settings,
@@ -54,6 +60,65 @@ namespace Touchdown.Cli
                 PathCount = count,
                 PathTruncated = truncated,
             };
+            if (s.Bounces > 0) run.Bounces = Bounce(entry, launch, settings, keepPath);
+            return run;
+        }
+
+        static int PathCapacity(in PredictionSettings settings, bool keepPath) =>
+            !keepPath ? 0 : settings.Validate() == SettingsProblem.None ? settings.EffectiveSteps + 2 : 2;
+
+        /// <summary>The contact sequence: <c>bounces</c> + 1 contacts at most, materials per surface, movers' velocities at each contact.</summary>
+        static BounceRun Bounce(ScenarioEntry entry, in LaunchState launch, in PredictionSettings settings, bool keepPath)
+        {
+            Scenario s = entry.Scenario;
+            BounceSettings bounce = BounceSettings.Default;
+            bounce.MaxContacts = s.Bounces + 1;
+            bounce.BodyMaterial = s.Body.Material;
+            MovingTerrainCaster<ReferenceCaster> caster = entry.World.Caster(s.Body.Shape);
+            MovingTerrainCaster<ReferenceCaster> motion = caster;
+            var materials = new SurfaceMaterialTable(entry.World.MaterialById, SurfaceMaterial.Default);
+            var run = new BounceRun { Contacts = new BounceContact[bounce.MaxContacts] };
+            run.Result = BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, run.Contacts.AsSpan());
+            if (keepPath) AddLegs(entry, launch, settings, run);
+            return run;
+        }
+
+        /// <summary>
+        /// The path of each flight after a bounce, predicted again from where the sequence left the body, with the limits the
+        /// sequence gives that flight (so each leg ends where the sequence's next contact is).
+        /// </summary>
+        static void AddLegs(ScenarioEntry entry, in LaunchState launch, in PredictionSettings settings, BounceRun run)
+        {
+            bool fixedStep = settings.Model == MotionModel.FixedStep;
+            double step = settings.ActiveStep;
+            double horizon = settings.EffectiveSteps * step;
+            for (int k = 0; k < run.Result.Count; k++)
+            {
+                BounceContact c = run.Contacts[k];
+                if (!c.Bounced) break;
+                double timeDone = fixedStep ? c.ResolvedStep * step : c.Contact.Time;
+                PredictionSettings leg = settings;
+                if (fixedStep)
+                {
+                    leg.MaxSteps = settings.EffectiveSteps - c.ResolvedStep;
+                    leg.MaxTime = PredictionLimits.MaxPredictionTime;
+                }
+                else
+                {
+                    leg.MaxSteps = PredictionLimits.MaxSteps;
+                    leg.MaxTime = (float)(horizon - timeDone);
+                }
+                if (leg.MaxSteps < 1 || !(leg.MaxTime >= PredictionLimits.MinTimeStep)) break;
+                var flight = new LaunchState(c.PositionAfter, c.VelocityAfter, launch.Gravity, launch.GravityScale, launch.LinearDamping);
+                var caster = new LaterCaster { Inner = entry.World.Caster(entry.Scenario.Body.Shape), Offset = (float)timeDone };
+                var path = new Vector2[PathCapacity(leg, true)];
+                LandingSolver.Predict(flight, leg, ref caster, path.AsSpan(), out int count, out _);
+                var points = new Vector2[count + (fixedStep ? 1 : 0)];
+                int at = 0;
+                if (fixedStep) points[at++] = c.ResolvedPosition;
+                Array.Copy(path, 0, points, at, count);
+                run.Legs.Add(points);
+            }
         }
     }
 }

@@ -20,6 +20,7 @@ namespace Touchdown.Cli
             { typeof(ShapeModel), "a body shape" },
             { typeof(TerrainModel), "a terrain shape" },
             { typeof(PredictorModel), "predictor settings" },
+            { typeof(TargetModel), "a target" },
             { typeof(List<TerrainModel>), "an array of terrain shapes" },
         };
 

@@ -25,6 +25,7 @@ namespace Touchdown.Cli
             options.Converters.Add(new FloatConverter());
             options.Converters.Add(new OptionalFloatConverter());
             options.Converters.Add(new IntegerConverter());
+            options.Converters.Add(new OptionalIntegerConverter());
             options.Converters.Add(new TextConverter());
             options.Converters.Add(new FlagConverter());
             options.Converters.Add(new Vector2Converter());

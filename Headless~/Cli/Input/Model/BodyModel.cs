@@ -9,8 +9,8 @@ namespace Touchdown.Cli
         /// <summary>Centre at launch (world units).</summary>
         [JsonRequired] public Vector2 Position { get; set; }
 
-        /// <summary>Velocity at launch (world units per second).</summary>
-        [JsonRequired] public Vector2 Velocity { get; set; }
+        /// <summary>Velocity at launch (world units per second); <c>predict</c> and <c>draw</c> need it, <c>plan</c> ignores it.</summary>
+        public Vector2? Velocity { get; set; }
 
         public float? GravityScale { get; set; }
 
@@ -19,6 +19,12 @@ namespace Touchdown.Cli
 
         /// <summary>Unity's <c>Rigidbody2D.collisionDetectionMode</c>; continuous when null.</summary>
         public CollisionDetection? CollisionDetection { get; set; }
+
+        /// <summary>The body's bounciness (PhysicsMaterial2D.bounciness); Unity's default material when null.</summary>
+        public float? Restitution { get; set; }
+
+        /// <summary>The body's friction coefficient (PhysicsMaterial2D.friction); Unity's default material when null.</summary>
+        public float? Friction { get; set; }
 
         [JsonRequired] public ShapeModel Shape { get; set; }
     }

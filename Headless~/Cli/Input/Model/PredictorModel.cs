@@ -12,5 +12,8 @@ namespace Touchdown.Cli
 
         /// <summary>Longest flight searched (seconds); only maxSteps limits the search when null.</summary>
         public float? MaxTime { get; set; }
+
+        /// <summary>Contacts to follow past the first (0, the default, stops at the first contact).</summary>
+        public int? Bounces { get; set; }
     }
 }

@@ -24,6 +24,9 @@ namespace Touchdown.Cli
         [JsonRequired] public List<TerrainModel> Terrain { get; set; }
         [JsonRequired] public PredictorModel Predictor { get; set; }
 
+        /// <summary>The point <c>plan</c> aims at and what it holds fixed; other commands ignore it.</summary>
+        public TargetModel Target { get; set; }
+
         /// <summary>Contact skin (world units); the core's default when null.</summary>
         public float? ContactOffset { get; set; }
 

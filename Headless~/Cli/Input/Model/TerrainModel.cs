@@ -26,5 +26,17 @@ namespace Touchdown.Cli
 
         /// <summary>Circle radius (world units).</summary>
         public float? Radius { get; set; }
+
+        /// <summary>The surface's bounciness (PhysicsMaterial2D.bounciness); Unity's default material when null.</summary>
+        public float? Restitution { get; set; }
+
+        /// <summary>The surface's friction coefficient (PhysicsMaterial2D.friction); Unity's default material when null.</summary>
+        public float? Friction { get; set; }
+
+        /// <summary>Linear velocity of a moving shape (world units per second); static when null.</summary>
+        public Vector2? Velocity { get; set; }
+
+        /// <summary>Angular velocity of a moving shape about its centre (degrees per second, counter-clockwise); 0 when null.</summary>
+        public float? AngularVelocity { get; set; }
     }
 }
