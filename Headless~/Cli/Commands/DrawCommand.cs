@@ -28,6 +28,8 @@ namespace Touchdown.Cli
                     // A scenario with a target is drawn as its plan: each model's planned arc.
                     foreach (MotionModel model in Names.Models)
                         panel.Runs.Add(entry.Scenario.Target != null ? PlanRunner.Run(entry, model, options, true) : PredictionRunner.Run(entry, model, options));
+                    // The launch arrow and subtitle of a plan show the default model's planned velocity.
+                    if (entry.Scenario.Target != null) entry.Scenario.Body.Velocity = panel.Runs[0].Plan.Value.Velocity;
                 }
                 else
                 {

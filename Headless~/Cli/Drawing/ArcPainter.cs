@@ -25,6 +25,24 @@ namespace Touchdown.Cli
                 int samples = run.Hit ? pixels.Length - 1 : pixels.Length;
                 for (int i = 0; i < samples; i++)
                     if (view.Contains(pixels[i])) svg.Circle(pixels[i], ModelStyle.DotRadius(run.Model), ModelStyle.Dot(run.Model));
+                if (run.Bounces != null) PaintBounces(svg, view, run);
+            }
+        }
+
+        /// <summary>The flights after each bounce (the same line, lighter) and a small numbered ring at every later contact.</summary>
+        static void PaintBounces(Svg svg, Viewport view, ModelRun run)
+        {
+            foreach (Vector2[] leg in run.Bounces.Legs)
+                foreach (Vector2[] piece in ViewClip.Polyline(view, leg, false))
+                    svg.Poly(piece, piece.Length, false, ModelStyle.Stroke(run.Model) + " stroke-opacity=\"0.75\"");
+            for (int k = 1; k < run.Bounces.Result.Count; k++)
+            {
+                Vector2 p = view.ToPixel(run.Bounces.Contacts[k].Contact.Point);
+                if (!view.Contains(p)) continue;
+                svg.Circle(p, ModelStyle.RingRadius(run.Model) - 1, "fill=\"none\" stroke=\"" + ModelStyle.Color(run.Model) + "\" stroke-width=\"1.5\"");
+                if (run.Model == MotionModel.FixedStep)
+                    svg.Text(p.X, p.Y + 20, (k + 1).ToString(System.Globalization.CultureInfo.InvariantCulture),
+                        "class=\"halo small bold\" text-anchor=\"middle\" fill=\"" + ModelStyle.Color(run.Model) + "\"");
             }
         }
 

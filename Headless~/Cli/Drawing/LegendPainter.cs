@@ -25,7 +25,17 @@ namespace Touchdown.Cli
         }
 
         /// <summary>One line: when, at which step, on what and where, at what cost; or the status when nothing was hit.</summary>
-        public static string Summary(ModelRun run)
+        public static string Summary(ModelRun run) => PlanPainter.Outcome(run) + Landing(run) + Sequence(run);
+
+        /// <summary>The contacts after the first and why the sequence stopped, e.g. " · +3 bounces, at-rest"; empty without bounces.</summary>
+        static string Sequence(ModelRun run)
+        {
+            if (run.Bounces == null || run.Bounces.Result.Count < 2) return "";
+            int later = run.Bounces.Result.Count - 1;
+            return " \u00b7 +" + later + (later == 1 ? " contact, " : " contacts, ") + Names.Of(run.Bounces.Result.Status);
+        }
+
+        static string Landing(ModelRun run)
         {
             LandingResult r = run.Result;
             if (!run.Hit)
@@ -36,8 +46,10 @@ namespace Touchdown.Cli
                 return status + " \u00b7 " + Casts(r.CastCount);
             }
             string what = r.Status == LandingStatus.StartedInside ? "touching at start" : "lands at t = " + Svg.Label(r.Time, 4) + " s";
+            // A plan or a sequence says more on the line, so it leaves out the contact point (the drawing shows it).
+            string point = run.Plan == null && run.Bounces == null ? " \u00b7 point " + Svg.Pair(r.Point, 3) : "";
             return what + ", step " + r.Step + " \u00b7 " + Names.Of(r.Surface) + " " + Svg.Label(r.SurfaceAngle, 1) + "\u00b0"
-                + " \u00b7 point " + Svg.Pair(r.Point, 3) + " \u00b7 " + Casts(r.CastCount);
+                + point + " \u00b7 " + Casts(r.CastCount);
         }
 
         static string Casts(int count) => count + (count == 1 ? " cast" : " casts");

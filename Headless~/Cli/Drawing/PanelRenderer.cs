@@ -46,8 +46,9 @@ namespace Touchdown.Cli
                     k_PlotWidth - sceneWidth - k_ChartGap, k_PlotHeight, "time" + id);
             GridPainter.Paint(svg, view);
             svg.Raw("<g clip-path=\"url(#" + clip + ")\">");
-            TerrainPixels terrain = TerrainPainter.Paint(svg, view, s);
+            TerrainPixels terrain = TerrainPainter.Paint(svg, view, s, MoverPoses.Times(panel));
             ArcPainter.PaintPaths(svg, view, panel.Runs);
+            PlanPainter.Paint(svg, view, s, panel.Runs);
             Vector4 speedLabel = ArcPainter.PaintLaunch(svg, view, s);
             Vector2 badge = GravityCorner(view, panel, terrain);
             ArcPainter.PaintContacts(svg, view, s, panel.Runs);
@@ -74,10 +75,12 @@ namespace Touchdown.Cli
             string shape = s.Body.Shape.Kind == ProbeKind.Point ? "point body"
                 : s.Body.Shape.Kind == ProbeKind.Circle ? "circle body r " + Svg.Label(s.Body.Shape.Radius, 2)
                 : s.Body.Shape.Kind.ToString().ToLowerInvariant() + " body " + Svg.Label(s.Body.Shape.Size.X, 2) + "\u00d7" + Svg.Label(s.Body.Shape.Size.Y, 2);
-            string text = "launch " + Svg.Pair(s.Body.Position, 2) + " m, v " + Svg.Pair(s.Body.Velocity, 2) + " m/s \u00b7 g "
+            string text = "launch " + Svg.Pair(s.Body.Position, 2) + " m, " + (s.Target != null ? "planned " : "") + "v " + Svg.Pair(s.Body.Velocity, 2) + " m/s \u00b7 g "
                 + Svg.Pair(s.Gravity * s.Body.GravityScale, 2) + " m/s\u00b2 \u00b7 " + shape;
             if (s.Body.LinearDamping > 0) text += " \u00b7 damping " + Svg.Label(s.Body.LinearDamping, 2);
-            return text + " \u00b7 contact offset " + Svg.Label(s.ContactOffset, 3);
+            if (s.Target != null) text += " \u00b7 " + PlanPainter.Describe(s.Target);
+            if (s.Bounces > 0) text += " \u00b7 up to " + s.Bounces + (s.Bounces == 1 ? " bounce" : " bounces");
+            return s.Target != null ? text : text + " \u00b7 contact offset " + Svg.Label(s.ContactOffset, 3);
         }
 
         /// <summary>Everything the body did: launch, every path point, contacts and the body outline at each.</summary>
@@ -90,6 +93,12 @@ namespace Touchdown.Cli
             foreach (ModelRun run in panel.Runs)
             {
                 for (int i = 0; i < run.PathCount; i++) focus.Include(run.Path[i]);
+                if (run.Bounces != null)
+                    foreach (Vector2[] leg in run.Bounces.Legs)
+                        foreach (Vector2 p in leg) focus.Include(p);
+                if (run.BlockedPath != null)
+                    foreach (Vector2 p in run.BlockedPath) focus.Include(p);
+                if (s.Target != null) focus.Include(s.Target.Point);
                 if (!run.Hit) continue;
                 focus.Include(run.Result.Point);
                 focus.Include(run.Result.BodyPosition, half.X, half.Y);

@@ -15,38 +15,69 @@ namespace Touchdown.Cli
         const string k_Solid = "fill=\"#ddd0b3\" stroke=\"#5a4630\" stroke-width=\"1.5\" stroke-linejoin=\"round\"";
         const string k_Edge = "fill=\"none\" stroke=\"#5a4630\" stroke-width=\"3\" stroke-linejoin=\"round\" stroke-linecap=\"round\"";
 
-        public static TerrainPixels Paint(Svg svg, Viewport view, Scenario scenario)
+        const string k_Ghost = "fill=\"none\" stroke=\"#8a7456\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"";
+
+        /// <summary>
+        /// Draws every shape; a moving one (in <paramref name="poseTimes"/>, by terrain index) is drawn dashed where it starts,
+        /// solid at its pose time, with an arrow along its centre's motion and its speed.
+        /// </summary>
+        public static TerrainPixels Paint(Svg svg, Viewport view, Scenario scenario, Dictionary<int, float> poseTimes)
         {
             var drawn = new TerrainPixels();
-            foreach (TerrainSpec shape in scenario.Terrain)
+            for (int i = 0; i < scenario.Terrain.Count; i++)
             {
-                switch (shape.Kind)
+                TerrainSpec shape = scenario.Terrain[i];
+                if (!poseTimes.TryGetValue(i, out float time))
                 {
-                    case TerrainKind.Circle:
-                        Vector2 c = view.ToPixel(shape.Center);
-                        double r = shape.Radius * view.Scale;
-                        if (!IsNear(view, c, r)) break;
-                        svg.Circle(c, r, k_Solid);
-                        drawn.Circles.Add(new Vector3(c, (float)r));
-                        break;
-                    case TerrainKind.Box:
-                    case TerrainKind.Polygon:
-                        Vector2[] solid = ViewClip.Polygon(view, shape.Kind == TerrainKind.Box ? BoxCorners(shape) : shape.Points);
-                        if (solid.Length == 0) break;
-                        svg.Poly(solid, solid.Length, true, k_Solid);
-                        drawn.Solids.Add(solid);
-                        break;
-                    default:
-                        foreach (Vector2[] piece in ViewClip.Polyline(view, shape.Points, false))
-                        {
-                            if (!shape.TwoSided) Hatch(svg, piece);
-                            svg.Poly(piece, piece.Length, false, k_Edge);
-                            drawn.Edges.Add(piece);
-                        }
-                        break;
+                    PaintShape(svg, view, shape, k_Solid, k_Edge, drawn);
+                    continue;
                 }
+                TerrainSpec posed = MoverPoses.At(shape, time);
+                PaintShape(svg, view, shape, k_Ghost, k_Ghost, new TerrainPixels());
+                PaintShape(svg, view, posed, k_Solid, k_Edge, drawn);
+                Motion(svg, view, shape, time);
             }
             return drawn;
+        }
+
+        /// <summary>An arrow from the mover's start centre to its drawn centre, labelled with its velocities and the pose time.</summary>
+        static void Motion(Svg svg, Viewport view, TerrainSpec start, float time)
+        {
+            Vector2 from = view.ToPixel(start.Pivot), to = view.ToPixel(start.Pivot + start.Velocity * time);
+            if (Vector2.Distance(from, to) >= 8f) svg.Arrow(from, to, "#8a4b00", 1.6);
+            string text = (start.Velocity != Vector2.Zero ? "v " + Svg.Pair(start.Velocity, 2) + " m/s" : "")
+                + (start.AngularVelocity != 0f ? (start.Velocity != Vector2.Zero ? ", " : "") + "\u03c9 " + Svg.Label(start.AngularVelocity, 1) + "\u00b0/s" : "")
+                + " \u00b7 at t = " + Svg.Label(time, 3) + " s";
+            svg.Text(to.X, to.Y + 16, text, "class=\"halo small\" text-anchor=\"middle\" fill=\"#8a4b00\"");
+        }
+
+        static void PaintShape(Svg svg, Viewport view, TerrainSpec shape, string solidStyle, string edgeStyle, TerrainPixels drawn)
+        {
+            switch (shape.Kind)
+            {
+                case TerrainKind.Circle:
+                    Vector2 c = view.ToPixel(shape.Center);
+                    double r = shape.Radius * view.Scale;
+                    if (!IsNear(view, c, r)) break;
+                    svg.Circle(c, r, solidStyle);
+                    drawn.Circles.Add(new Vector3(c, (float)r));
+                    break;
+                case TerrainKind.Box:
+                case TerrainKind.Polygon:
+                    Vector2[] solid = ViewClip.Polygon(view, shape.Kind == TerrainKind.Box ? BoxCorners(shape) : shape.Points);
+                    if (solid.Length == 0) break;
+                    svg.Poly(solid, solid.Length, true, solidStyle);
+                    drawn.Solids.Add(solid);
+                    break;
+                default:
+                    foreach (Vector2[] piece in ViewClip.Polyline(view, shape.Points, false))
+                    {
+                        if (!shape.TwoSided && edgeStyle == k_Edge) Hatch(svg, piece);
+                        svg.Poly(piece, piece.Length, false, edgeStyle);
+                        drawn.Edges.Add(piece);
+                    }
+                    break;
+            }
         }
 
         /// <summary>World corners of an oriented box: centre + R(angle)·(±w/2, ±h/2), counter-clockwise.</summary>
