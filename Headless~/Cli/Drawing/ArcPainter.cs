@@ -141,6 +141,9 @@ namespace Touchdown.Cli
             foreach (ModelRun run in runs)
             {
                 for (int i = 0; i < run.PathCount; i++) pathPixels.Add(view.ToPixel(run.Path[i]));
+                if (run.Bounces != null)
+                    foreach (Vector2[] leg in run.Bounces.Legs)
+                        for (int i = 0; i < leg.Length; i++) pathPixels.Add(view.ToPixel(leg[i]));
                 if (!run.Hit) continue;
                 Vector2 p = view.ToPixel(run.Result.Point), n = Viewport.Direction(run.Result.Normal);
                 for (float d = 0; d <= k_NormalPixels; d += 6f) pathPixels.Add(p + n * d); // keep the normal arrow visible
