@@ -38,7 +38,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Is.EqualTo(typed + ": unknown command (expected predict, draw, legs) (did you mean " + meant + "?)"));
+            Assert.That(run.ErrorLines[0], Is.EqualTo(typed + ": unknown command (expected predict, plan, draw, legs) (did you mean " + meant + "?)"));
         }
 
         [Test]
@@ -47,7 +47,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("fly");
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "fly: unknown command (expected predict, draw, legs)" }));
+            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "fly: unknown command (expected predict, plan, draw, legs)" }));
         }
 
         [Test]
