@@ -4,34 +4,35 @@ using System.Numerics;
 namespace Touchdown.Cli
 {
     /// <summary>
-    /// Where the moving terrain is drawn: each mover at the time of the default (fixed-step) model's last contact on it, or,
-    /// when that model never touched it, at the end of that model's first flight (its first contact or the end of the search).
+    /// When the moving terrain is drawn: each mover at the time of every contact the default (fixed-step) model makes on it,
+    /// in order (the first is its main pose), or, when that model never touches it, at the end of that model's first flight
+    /// (its first contact or the end of the search).
     /// </summary>
     internal static class MoverPoses
     {
-        /// <summary>The time (seconds from the start) each moving <c>terrain[i]</c> is drawn at; absent for static shapes.</summary>
-        public static Dictionary<int, float> Times(ScenePanel panel)
+        /// <summary>The times (seconds from the start) each moving <c>terrain[i]</c> is drawn at; absent for static shapes.</summary>
+        public static Dictionary<int, List<float>> Times(ScenePanel panel)
         {
-            var times = new Dictionary<int, float>();
+            var times = new Dictionary<int, List<float>>();
             ModelRun run = panel.Runs.Find(r => r.Model == MotionModel.FixedStep);
-            Scenario s = panel.Entry.Scenario;
             if (run == null) return times;
-            float end = run.Hit ? run.Result.Time : System.Math.Max(0, run.PathCount - 2) * run.Step;
-            for (int i = 0; i < s.Terrain.Count; i++)
-                if (s.Terrain[i].Moves) times[i] = end;
+            Scenario s = panel.Entry.Scenario;
             SceneGeometry world = panel.Entry.World;
-            if (run.Hit && s.Terrain[System.Math.Max(0, world.TerrainIndexOf(run.Result.SurfaceId))].Moves)
-                times[world.TerrainIndexOf(run.Result.SurfaceId)] = run.Result.Time;
+            for (int i = 0; i < s.Terrain.Count; i++)
+                if (s.Terrain[i].Moves) times[i] = new List<float>();
             if (run.Bounces != null)
-            {
-                for (int k = 0; k < run.Bounces.Result.Count; k++)
-                {
-                    LandingResult c = run.Bounces.Contacts[k].Contact;
-                    int index = world.TerrainIndexOf(c.SurfaceId);
-                    if (index >= 0 && s.Terrain[index].Moves) times[index] = c.Time;
-                }
-            }
+                for (int k = 0; k < run.Bounces.Result.Count; k++) Add(times, world, run.Bounces.Contacts[k].Contact);
+            else if (run.Hit)
+                Add(times, world, run.Result);
+            float end = run.Hit ? run.Result.Time : System.Math.Max(0, run.PathCount - 2) * run.Step;
+            foreach (List<float> list in times.Values)
+                if (list.Count == 0) list.Add(end);
             return times;
+        }
+
+        static void Add(Dictionary<int, List<float>> times, SceneGeometry world, in LandingResult contact)
+        {
+            if (times.TryGetValue(world.TerrainIndexOf(contact.SurfaceId), out List<float> list)) list.Add(contact.Time);
         }
 
         /// <summary><paramref name="shape"/> as it is at <paramref name="time"/>: a box becomes the polygon of its corners.</summary>

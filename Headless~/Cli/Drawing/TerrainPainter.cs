@@ -16,39 +16,57 @@ namespace Touchdown.Cli
         const string k_Edge = "fill=\"none\" stroke=\"#5a4630\" stroke-width=\"3\" stroke-linejoin=\"round\" stroke-linecap=\"round\"";
 
         const string k_Ghost = "fill=\"none\" stroke=\"#8a7456\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"";
+        const string k_Later = "fill=\"none\" stroke=\"#8a7456\" stroke-width=\"1\" stroke-opacity=\"0.8\"";
 
         /// <summary>
         /// Draws every shape; a moving one (in <paramref name="poseTimes"/>, by terrain index) is drawn dashed where it starts,
-        /// solid at its pose time, with an arrow along its centre's motion and its speed.
+        /// solid at its first pose time and as a thin outline at each later one, with an arrow along its centre's motion to the
+        /// first pose, labelled with its velocities and that time.
         /// </summary>
-        public static TerrainPixels Paint(Svg svg, Viewport view, Scenario scenario, Dictionary<int, float> poseTimes)
+        public static TerrainPixels Paint(Svg svg, Viewport view, Scenario scenario, Dictionary<int, List<float>> poseTimes)
         {
             var drawn = new TerrainPixels();
             for (int i = 0; i < scenario.Terrain.Count; i++)
             {
                 TerrainSpec shape = scenario.Terrain[i];
-                if (!poseTimes.TryGetValue(i, out float time))
+                if (!poseTimes.TryGetValue(i, out List<float> times))
                 {
                     PaintShape(svg, view, shape, k_Solid, k_Edge, drawn);
                     continue;
                 }
-                TerrainSpec posed = MoverPoses.At(shape, time);
                 PaintShape(svg, view, shape, k_Ghost, k_Ghost, new TerrainPixels());
-                PaintShape(svg, view, posed, k_Solid, k_Edge, drawn);
-                Motion(svg, view, shape, time);
+                for (int k = times.Count - 1; k >= 1; k--)
+                    PaintShape(svg, view, MoverPoses.At(shape, times[k]), k_Later, k_Later, new TerrainPixels());
+                TerrainPixels posed = new TerrainPixels();
+                PaintShape(svg, view, MoverPoses.At(shape, times[0]), k_Solid, k_Edge, posed);
+                drawn.Solids.AddRange(posed.Solids);
+                drawn.Circles.AddRange(posed.Circles);
+                drawn.Edges.AddRange(posed.Edges);
+                Motion(svg, view, shape, times[0], Bottom(posed));
             }
             return drawn;
         }
 
-        /// <summary>An arrow from the mover's start centre to its drawn centre, labelled with its velocities and the pose time.</summary>
-        static void Motion(Svg svg, Viewport view, TerrainSpec start, float time)
+        /// <summary>The lowest pixel row of what was drawn.</summary>
+        static float Bottom(TerrainPixels pixels)
+        {
+            float bottom = float.NegativeInfinity;
+            foreach (Vector2[] polygon in pixels.Solids) foreach (Vector2 p in polygon) bottom = Math.Max(bottom, p.Y);
+            foreach (Vector2[] line in pixels.Edges) foreach (Vector2 p in line) bottom = Math.Max(bottom, p.Y);
+            foreach (Vector3 c in pixels.Circles) bottom = Math.Max(bottom, c.Y + c.Z);
+            return bottom;
+        }
+
+        /// <summary>An arrow from the mover's start centre to its drawn centre; the label goes under the drawn shape (pixel row <paramref name="bottom"/>).</summary>
+        static void Motion(Svg svg, Viewport view, TerrainSpec start, float time, float bottom)
         {
             Vector2 from = view.ToPixel(start.Pivot), to = view.ToPixel(start.Pivot + start.Velocity * time);
             if (Vector2.Distance(from, to) >= 8f) svg.Arrow(from, to, "#8a4b00", 1.6);
             string text = (start.Velocity != Vector2.Zero ? "v " + Svg.Pair(start.Velocity, 2) + " m/s" : "")
                 + (start.AngularVelocity != 0f ? (start.Velocity != Vector2.Zero ? ", " : "") + "\u03c9 " + Svg.Label(start.AngularVelocity, 1) + "\u00b0/s" : "")
                 + " \u00b7 at t = " + Svg.Label(time, 3) + " s";
-            svg.Text(to.X, to.Y + 16, text, "class=\"halo small\" text-anchor=\"middle\" fill=\"#8a4b00\"");
+            float y = float.IsInfinity(bottom) ? to.Y + 16 : bottom + 14;
+            svg.Text(to.X, y, text, "class=\"halo small\" text-anchor=\"middle\" fill=\"#8a4b00\"");
         }
 
         static void PaintShape(Svg svg, Viewport view, TerrainSpec shape, string solidStyle, string edgeStyle, TerrainPixels drawn)

@@ -37,7 +37,7 @@ namespace Touchdown.Cli
             svg.Rect(k_PlotLeft, k_PlotTop, k_PlotWidth, k_PlotHeight, "fill=\"#fbfbfd\"");
             GridPainter.Paint(svg, view);
             svg.Raw("<g clip-path=\"url(#" + clip + ")\">");
-            TerrainPainter.Paint(svg, view, entry.Scenario, new System.Collections.Generic.Dictionary<int, float>());
+            TerrainPainter.Paint(svg, view, entry.Scenario, new System.Collections.Generic.Dictionary<int, System.Collections.Generic.List<float>>());
             Arc(svg, view, scene.Run);
             int count = scene.Frames.Count;
             for (int i = 0; i < count; i++)
