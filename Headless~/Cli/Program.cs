@@ -7,7 +7,7 @@ namespace Touchdown.Cli
 {
     /// <summary>
     /// Entry point of <c>touchdown</c>, the headless CLI: <c>predict</c> prints where and when each scenario's body lands
-    /// (JSON), <c>draw</c> renders the scenes and predicted arcs as SVG or PNG, <c>legs</c> draws the Landing Legs sample's
+    /// (JSON), <c>plan</c> the launch velocity that lands on each scenario's target, <c>draw</c> renders the scenes and predicted arcs as SVG or PNG, <c>legs</c> draws the Landing Legs sample's
     /// pose at touchdown. Exit codes: 0 success, 2 bad input (one line per problem on stderr), 1 an internal error.
     /// </summary>
     public static class Program
