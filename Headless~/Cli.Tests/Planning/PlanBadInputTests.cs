@@ -80,6 +80,16 @@ namespace Touchdown.Cli.Tests
         }
 
         [Test]
+        public void Plan_NoFile_OneLineSayingItNeedsOne()
+        {
+            CliRun run = CliRun.Of("plan");
+
+            Assert.That(run.ExitCode, Is.EqualTo(2));
+            Assert.That(run.ErrorLines, Has.Length.EqualTo(1));
+            Assert.That(run.ErrorLines[0], Does.StartWith("plan: needs a scenario file whose scenarios have a target"));
+        }
+
+        [Test]
         public void Plan_BadModel_ExitTwo()
         {
             CliRun run = CliRun.Of("plan", TempFiles.Write(Plan(@"{""point"": [6, 2]}")), "--model", "guess");

@@ -24,7 +24,7 @@ namespace Touchdown.Cli
                 r.GetValue(scenario), r.GetValue(model), RunOptionParser.Parse(r.GetValue(step), r.GetValue(maxSteps)), io));
             root.Add(predict);
 
-            Argument<string> planScenario = ScenarioArgument("omit it for the built-in demo scene");
+            Argument<string> planScenario = ScenarioArgument("required: plan needs scenarios with a target");
             var planModel = new Option<string>("--model", "-m") { Description = "Motion model: fixed-step (default; replays Unity's physics), analytic or paper." };
             var planStep = new Option<string>("--step") { Description = "Seconds; replaces the model's step (fixedDeltaTime for fixed-step, predictor.timeStep otherwise)." };
             var planMaxSteps = new Option<string>("--max-steps") { Description = "Replaces predictor.maxSteps." };

@@ -8,6 +8,9 @@ namespace Touchdown.Cli
             MotionModel model = MotionModel.FixedStep;
             if (modelName != null && !Names.TryParseModel(modelName, out model))
                 throw new InputException("--model", "expected fixed-step, analytic or paper, got \"" + modelName + "\"");
+            // The demo scene has no target: plan needs a file (or standard input).
+            if (file == null)
+                throw new InputException("plan", "needs a scenario file whose scenarios have a target (e.g. Headless~/Scenarios/jump-planner.json), or - for standard input");
             ScenarioFile scenarios = ScenarioSource.Open(file, io.Stdin, DemoScene.Json, ScenarioSource.DemoName);
             bool rejected = false;
             using (var output = new PredictionJson(io.Stdout, scenarios.Source))
