@@ -28,19 +28,6 @@ namespace Touchdown.Cli
         /// <summary>The <c>terrain</c> index of a reported surface id, or −1 for none.</summary>
         public int TerrainIndexOf(int surfaceId) => surfaceId > 0 && surfaceId < TerrainIndexById.Length ? TerrainIndexById[surfaceId] : -1;
 
-        /// <summary>The mover of <c>terrain[index]</c>, or null when that shape is static.</summary>
-        public TerrainMover? MoverOfTerrain(int index)
-        {
-            for (int id = 1; id < TerrainIndexById.Length; id++)
-            {
-                if (TerrainIndexById[id] != index) continue;
-                foreach (TerrainMover mover in Movers)
-                    if (id - mover.SurfaceIdOffset == 1) return mover;
-                return null;
-            }
-            return null;
-        }
-
         /// <summary>Builds the geometry; a polygon's <see cref="TerrainSpec.Points"/> become the core's counter-clockwise copy.</summary>
         public static SceneGeometry Build(Scenario scenario)
         {
