@@ -12,8 +12,8 @@ namespace Touchdown.Cli
         public BounceContact[] Contacts;
 
         /// <summary>
-        /// For drawing: the path after each contact that bounced, from where the engine resolves it to the next contact's body
-        /// position (or the end of the search); empty unless the path was kept.
+        /// For drawing: the core's path after each contact that bounced, from that touch to the next one (or the end of the
+        /// sequence); empty unless the path was kept.
         /// </summary>
         public List<Vector2[]> Legs = new List<Vector2[]>();
     }

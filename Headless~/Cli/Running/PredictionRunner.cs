@@ -67,7 +67,10 @@ namespace Touchdown.Cli
         static int PathCapacity(in PredictionSettings settings, bool keepPath) =>
             !keepPath ? 0 : settings.Validate() == SettingsProblem.None ? settings.EffectiveSteps + 2 : 2;
 
-        /// <summary>The contact sequence: <c>bounces</c> + 1 contacts at most, materials per surface, movers' velocities at each contact.</summary>
+        /// <summary>
+        /// The contact sequence: <c>bounces</c> + 1 contacts at most, materials per surface, movers' velocities at each contact;
+        /// with <paramref name="keepPath"/>, the core's path through every contact, cut into the flights after each bounce.
+        /// </summary>
         static BounceRun Bounce(ScenarioEntry entry, in LaunchState launch, in PredictionSettings settings, bool keepPath)
         {
             Scenario s = entry.Scenario;
@@ -78,46 +81,26 @@ namespace Touchdown.Cli
             MovingTerrainCaster<ReferenceCaster> motion = caster;
             var materials = new SurfaceMaterialTable(entry.World.MaterialById, SurfaceMaterial.Default);
             var run = new BounceRun { Contacts = new BounceContact[bounce.MaxContacts] };
-            run.Result = BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, run.Contacts.AsSpan());
-            if (keepPath) AddLegs(entry, launch, settings, run);
+            // Each flight writes its start, its steps and its touch: the steps of all flights plus three points per flight.
+            var path = new Vector2[keepPath ? PathCapacity(settings, true) + 3 * (bounce.MaxContacts + 1) : 0];
+            run.Result = BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, run.Contacts.AsSpan(),
+                path.AsSpan(), out int count, out _);
+            if (keepPath) AddLegs(run, path, count);
             return run;
         }
 
-        /// <summary>
-        /// The path of each flight after a bounce, predicted again from where the sequence left the body, with the limits the
-        /// sequence gives that flight (so each leg ends where the sequence's next contact is).
-        /// </summary>
-        static void AddLegs(ScenarioEntry entry, in LaunchState launch, in PredictionSettings settings, BounceRun run)
+        /// <summary>The flight after each contact that bounced: from its touch to the next touch, or to the end of the path.</summary>
+        static void AddLegs(BounceRun run, Vector2[] path, int count)
         {
-            bool fixedStep = settings.Model == MotionModel.FixedStep;
-            double step = settings.ActiveStep;
-            double horizon = settings.EffectiveSteps * step;
             for (int k = 0; k < run.Result.Count; k++)
             {
                 BounceContact c = run.Contacts[k];
-                if (!c.Bounced) break;
-                double timeDone = fixedStep ? c.ResolvedStep * step : c.Contact.Time;
-                PredictionSettings leg = settings;
-                if (fixedStep)
-                {
-                    leg.MaxSteps = settings.EffectiveSteps - c.ResolvedStep;
-                    leg.MaxTime = PredictionLimits.MaxPredictionTime;
-                }
-                else
-                {
-                    leg.MaxSteps = PredictionLimits.MaxSteps;
-                    leg.MaxTime = (float)(horizon - timeDone);
-                }
-                if (leg.MaxSteps < 1 || !(leg.MaxTime >= PredictionLimits.MinTimeStep)) break;
-                var flight = new LaunchState(c.PositionAfter, c.VelocityAfter, launch.Gravity, launch.GravityScale, launch.LinearDamping);
-                var caster = new LaterCaster { Inner = entry.World.Caster(entry.Scenario.Body.Shape), Offset = (float)timeDone };
-                var path = new Vector2[PathCapacity(leg, true)];
-                LandingSolver.Predict(flight, leg, ref caster, path.AsSpan(), out int count, out _);
-                var points = new Vector2[count + (fixedStep ? 1 : 0)];
-                int at = 0;
-                if (fixedStep) points[at++] = c.ResolvedPosition;
-                Array.Copy(path, 0, points, at, count);
-                run.Legs.Add(points);
+                if (!c.Bounced || c.PathIndex < 0) break;
+                int end = k + 1 < run.Result.Count && run.Contacts[k + 1].PathIndex >= 0 ? run.Contacts[k + 1].PathIndex : count - 1;
+                if (end <= c.PathIndex) break;
+                var leg = new Vector2[end - c.PathIndex + 1];
+                Array.Copy(path, c.PathIndex, leg, 0, leg.Length);
+                run.Legs.Add(leg);
             }
         }
     }
