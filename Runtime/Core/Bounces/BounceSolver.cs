@@ -139,8 +139,9 @@ namespace Touchdown
                     return new BounceResult(BounceStatus.InvalidSettings, count, false, casts, (float)timeDone);
                 var rules = new ContactRules(friction, restitution, bounce.BounceThreshold, surfaceVelocity);
                 BounceContact contact = fixedStep
-                    ? ResolveFixedStep(touch, flight, settings, rules, stepsDone)
+                    ? ResolveFixedStep(touch, flight, settings, rules, stepsDone, ref shifted, ref casts)
                     : ResolveAnalytic(touch, settings, rules, timeDone);
+                caster = shifted.Inner; // the fixed-step resolve may have cast too
                 contacts[count++] = contact.WithPathIndex(pathTruncated || pathCount == 0 ? -1 : pathCount - 1);
 
                 timeDone = fixedStep ? contact.ResolvedStep * step : contact.Contact.Time;

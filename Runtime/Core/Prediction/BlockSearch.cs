@@ -40,6 +40,9 @@ namespace Touchdown
         /// <summary>Set by <see cref="EngineContact"/>: 1 when the contact of segment k registers in step k + 2 (at pose k + 1), else 0.</summary>
         public int Delay;
 
+        /// <summary>Set by <see cref="EngineContact"/>: true when the time-of-impact phase of step k + 1 registers the contact.</summary>
+        public bool TimeOfImpact;
+
         public int Casts;
         public int RefinementBudget;
     }

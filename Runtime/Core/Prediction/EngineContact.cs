@@ -35,14 +35,34 @@ namespace Touchdown
         internal static float ToiSeparation(float skin) => Math.Min(skin, Math.Max(k_LinearSlop, skin - 3f * k_LinearSlop));
 
         /// <summary>
+        /// Separation of a body registered at <paramref name="pose"/> by the collide phase from the contact skin, measured
+        /// along <paramref name="normal"/> (−S ≤ s ≤ 0 within the skin S): one cast from a skin's length out along the
+        /// normal back to the pose. Where the skin boundary lies a fraction f along that cast, the pose is f·S from the
+        /// surface, so s = −(1 − f)·S. Exact against a flat surface, for any probe shape and any surface motion (the cast
+        /// is at the pose's instant <paramref name="time"/>).
+        /// </summary>
+        internal static float SkinSeparation<TCaster>(ref TCaster caster, Vector2 pose, Vector2 normal, float skin, float time, ref int casts)
+            where TCaster : ISegmentCaster
+        {
+            if (!(skin > 0f))
+                return 0f;
+            casts++;
+            if (!caster.Cast(new SweepQuery(pose + skin * normal, pose, skin, false, time, time), out CastHit boundary))
+                return 0f; // the pose lies outside the skin along this normal (a corner): nothing to push out
+            float fraction = boundary.StartedInside ? 0f : boundary.Fraction >= 0f ? Math.Min(boundary.Fraction, 1f) : 0f;
+            return -(1f - fraction) * skin;
+        }
+
+        /// <summary>
         /// Applies the engine's rule to the exact skin hit of segment <paramref name="k"/> of the block; on success rewrites
-        /// <paramref name="hit"/> and <paramref name="hitTime"/> to the registered contact and sets <see cref="SearchBlock.Delay"/>.
+        /// <paramref name="hit"/> and <paramref name="hitTime"/> to the registered contact and sets <see cref="SearchBlock.Delay"/> and <see cref="SearchBlock.TimeOfImpact"/>.
         /// Spends at most two casts.
         /// </summary>
         internal static bool Resolve<TCaster>(ref TCaster caster, ref SearchBlock block, int k, ref CastHit hit, ref float hitTime)
             where TCaster : ISegmentCaster
         {
             block.Delay = 0;
+            block.TimeOfImpact = false;
             if (hit.StartedInside)
                 return true; // already within the skin at sample k: registered there (at the launch: StartedInside)
 
@@ -69,6 +89,7 @@ namespace Touchdown
                     Vector2 point = impact.Point + back - Vector2.Dot(back, impact.Normal) * impact.Normal;
                     hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
                     hitTime = (float)(ta + fraction * block.Step);
+                    block.TimeOfImpact = true;
                     return true;
                 }
             }

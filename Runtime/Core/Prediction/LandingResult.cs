@@ -54,9 +54,17 @@ namespace Touchdown
         /// <summary>The caster's opaque id of the surface hit (the Unity layer maps it to the Collider2D); 0 when nothing was hit.</summary>
         public readonly int SurfaceId;
 
+        /// <summary>
+        /// Fixed-step model, continuous collision: true when the engine registers the contact in the time-of-impact phase
+        /// of <see cref="Step"/> (the body stopped inside the step at <see cref="BodyPosition"/>), false when the collide
+        /// phase registers it at the pose the previous step ended at (see <see cref="EngineContact"/>). False in the other models.
+        /// </summary>
+        internal readonly bool TimeOfImpact;
+
         internal LandingResult(
             LandingStatus status, Vector2 point, Vector2 bodyPosition, Vector2 normal, float time, int step,
-            Vector2 impactVelocity, float surfaceAngle, SurfaceKind surface, int castCount, int surfaceId)
+            Vector2 impactVelocity, float surfaceAngle, SurfaceKind surface, int castCount, int surfaceId,
+            bool timeOfImpact = false)
         {
             Status = status;
             Point = point;
@@ -69,6 +77,7 @@ namespace Touchdown
             Surface = surface;
             CastCount = castCount;
             SurfaceId = surfaceId;
+            TimeOfImpact = timeOfImpact;
         }
 
         /// <summary>A result that carries only a status and the casts spent (no contact).</summary>

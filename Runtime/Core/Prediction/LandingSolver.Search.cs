@@ -71,7 +71,8 @@ namespace Touchdown
                         if (!InsideWorld(hit))
                             return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
                         path.Add(hit.Centroid);
-                        return Contact(hit, time, done + segment + 1 + block.Delay, velocities[segment + 1], gravity, settings, block.Casts);
+                        return Contact(hit, time, done + segment + 1 + block.Delay, velocities[segment + 1], gravity, settings, block.Casts,
+                            block.TimeOfImpact);
                     }
                     for (int i = 1; i <= n; i++)
                         path.Add(positions[i]);
@@ -154,7 +155,7 @@ namespace Touchdown
 
         /// <summary>Turns the caster's hit into a result: a contact at time 0 is <see cref="LandingStatus.StartedInside"/>; later it is a landing.</summary>
         static LandingResult Contact(in CastHit hit, float time, int step, Vector2 velocity, in ControllerGravity gravity,
-            in PredictionSettings settings, int casts)
+            in PredictionSettings settings, int casts, bool timeOfImpact = false)
         {
             bool atLaunch = time <= 0f; // touching (or inside) at the very launch: the body is grounded now, not landing later
             // Normalised in double: float squares of a tiny (denormal) normal lose precision and break unit length.
@@ -165,7 +166,7 @@ namespace Touchdown
             return new LandingResult(
                 atLaunch ? LandingStatus.StartedInside : LandingStatus.Landed,
                 hit.Point, hit.Centroid, normal, atLaunch ? 0f : time, step, velocity, angle,
-                SurfaceClassifier.Classify(angle, settings.MaxGroundAngle), casts, hit.SurfaceId);
+                SurfaceClassifier.Classify(angle, settings.MaxGroundAngle), casts, hit.SurfaceId, timeOfImpact && !atLaunch);
         }
     }
 }
