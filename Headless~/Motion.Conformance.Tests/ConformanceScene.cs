@@ -47,14 +47,19 @@ namespace Touchdown.Motion.Conformance.Tests
         /// <summary>False runs Box2D with continuous physics off (Unity's Discrete mode).</summary>
         public bool Continuous = true;
 
-        /// <summary>Skin of the prediction: Box2D's 0.01 polygon radius of the terrain, plus the body's own 0.01 for a box.</summary>
-        public float ContactOffset => Body == BodyKind.Box ? 2f * B2ShapeDef.PolygonRadius : B2ShapeDef.PolygonRadius;
+        /// <summary>
+        /// Skin of the prediction: Box2D's 0.01 polygon radius of the terrain plus 0.01 of the body. Box2D's contact and TOI
+        /// distances depend only on the sum of the two radii, so a round body of radius r is described as radius r − 0.01
+        /// with its 0.01 share of the skin (how-it-works.md, "When the engine registers the contact"); a box carries its
+        /// own 0.01 polygon radius.
+        /// </summary>
+        public float ContactOffset => 2f * B2ShapeDef.PolygonRadius;
 
-        /// <summary>The probe matching the engine body.</summary>
+        /// <summary>The probe matching the engine body, round bodies 0.01 smaller all round (see <see cref="ContactOffset"/>).</summary>
         public ProbeShape Probe => Body switch
         {
-            BodyKind.Circle => ProbeShape.Circle(0.25f),
-            BodyKind.Capsule => ProbeShape.Capsule(new Vector2(0.5f, 1f)),
+            BodyKind.Circle => ProbeShape.Circle(0.25f - B2ShapeDef.PolygonRadius),
+            BodyKind.Capsule => ProbeShape.Capsule(new Vector2(0.5f, 1f) - new Vector2(2f * B2ShapeDef.PolygonRadius)),
             _ => ProbeShape.Box(new Vector2(0.5f, 0.5f)),
         };
 

@@ -61,7 +61,9 @@ namespace Touchdown
             }
 
             // Step n + 1 from x_n: the engine's own velocity update (gravity, damping, controller extras), then the contact solve.
-            float separation = EngineContact.SkinSeparation(ref caster, touch.BodyPosition, n, skin, touch.Time, ref casts);
+            // x_{n−1} lay outside the skin (else an earlier step registered), so x_n is at most one step's relative travel inside it.
+            float reach = 2f * skin + h * (v - rules.SurfaceVelocity).Length();
+            float separation = EngineContact.SkinSeparation(ref caster, touch.BodyPosition, n, skin, reach, touch.Time, ref casts);
             var next = new FixedStepIntegrator(
                 new LaunchState(touch.BodyPosition, v, flight.Gravity, flight.GravityScale, flight.LinearDamping), settings);
             var none = new NoExtraAcceleration();

@@ -35,22 +35,24 @@ namespace Touchdown
         internal static float ToiSeparation(float skin) => Math.Min(skin, Math.Max(k_LinearSlop, skin - 3f * k_LinearSlop));
 
         /// <summary>
-        /// Separation of a body registered at <paramref name="pose"/> by the collide phase from the contact skin, measured
-        /// along <paramref name="normal"/> (−S ≤ s ≤ 0 within the skin S): one cast from a skin's length out along the
-        /// normal back to the pose. Where the skin boundary lies a fraction f along that cast, the pose is f·S from the
-        /// surface, so s = −(1 − f)·S. Exact against a flat surface, for any probe shape and any surface motion (the cast
-        /// is at the pose's instant <paramref name="time"/>).
+        /// Separation of a body registered at <paramref name="pose"/> by the collide phase from the contact skin S, measured
+        /// along <paramref name="normal"/> (s ≤ 0 within the skin; a discrete body may end a step far deeper than S): one
+        /// cast from <paramref name="reach"/> out along the normal back to the pose, with the skin. Where the skin boundary
+        /// lies a fraction f along that cast, the pose is S − (1 − f)·reach from the surface, so s = −(1 − f)·reach. Exact
+        /// against a flat surface for any probe shape and any surface motion (the cast is at the pose's instant
+        /// <paramref name="time"/>); <paramref name="reach"/> must exceed the depth (a cast starting inside gives −reach).
         /// </summary>
-        internal static float SkinSeparation<TCaster>(ref TCaster caster, Vector2 pose, Vector2 normal, float skin, float time, ref int casts)
+        internal static float SkinSeparation<TCaster>(ref TCaster caster, Vector2 pose, Vector2 normal, float skin, float reach,
+            float time, ref int casts)
             where TCaster : ISegmentCaster
         {
-            if (!(skin > 0f))
+            if (!(reach > 0f))
                 return 0f;
             casts++;
-            if (!caster.Cast(new SweepQuery(pose + skin * normal, pose, skin, false, time, time), out CastHit boundary))
+            if (!caster.Cast(new SweepQuery(pose + reach * normal, pose, skin, false, time, time), out CastHit boundary))
                 return 0f; // the pose lies outside the skin along this normal (a corner): nothing to push out
             float fraction = boundary.StartedInside ? 0f : boundary.Fraction >= 0f ? Math.Min(boundary.Fraction, 1f) : 0f;
-            return -(1f - fraction) * skin;
+            return -(1f - fraction) * reach;
         }
 
         /// <summary>
