@@ -79,14 +79,16 @@ namespace Touchdown
                 if (caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact))
                 {
                     // The sweep gets within T − tolerance: the TOI phase stops the body where the separation is T, which
-                    // lies `tolerance` earlier along the approach (separation lost per unit fraction: −n·d), yet not before
-                    // the sweep came within the skin S ≥ T (a grazing approach would otherwise back off without bound).
+                    // lies `tolerance` earlier along the approach. Within the step the separation falls linearly, from S at
+                    // the skin cast's entry fraction to T − tolerance at this cast's, so that is back by tolerance/(S − T +
+                    // tolerance) of the way between them: in the surface's own frame (a moving surface included, the
+                    // casts being timed), and never before the entry, however grazing the approach.
                     // The contact point slides back with the body, along the surface.
                     Vector2 d = b - a;
                     float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
                     float entry = hit.Fraction >= 0f ? Math.Min(hit.Fraction, reached) : 0f;
-                    float approach = -Vector2.Dot(impact.Normal, d);
-                    float fraction = approach > 0f ? Math.Max(entry, reached - tolerance / approach) : reached;
+                    float span = block.Skin - target + tolerance; // 0 without a skin: then T = tolerance = 0 and the cast's hit stands
+                    float fraction = span > 0f ? reached - (reached - entry) * (tolerance / span) : reached;
                     Vector2 back = (fraction - reached) * d;
                     Vector2 point = impact.Point + back - Vector2.Dot(back, impact.Normal) * impact.Normal;
                     hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);

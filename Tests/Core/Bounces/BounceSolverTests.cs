@@ -44,6 +44,36 @@ namespace Touchdown.Tests
             return b;
         }
 
+        /// <summary>
+        /// Each contact of a fixed-step sequence on the flat ground (top at y = 0) is registered in the step, at the time and
+        /// place Box2D's rule gives (<see cref="Reference.Box2DOnFlatGround"/>, from scratch in double) for the flight that
+        /// starts where and how the previous contact left the body; the contact is resolved in that same step.
+        /// </summary>
+        static void AssertRegisteredByTheEngineRule(BounceContact[] contacts, int count, in LaunchState launch, in PredictionSettings settings, float radius)
+        {
+            double h = settings.FixedDeltaTime;
+            bool continuous = settings.CollisionDetection == CollisionDetection.Continuous;
+            Vector2 start = launch.Position, velocity = launch.Velocity;
+            int stepsDone = 0;
+            for (int k = 0; k < count; k++)
+            {
+                var engine = Reference.Box2DOnFlatGround(start, velocity, launch.Gravity * launch.GravityScale, h, launch.LinearDamping,
+                    settings.ContactOffset, radius, 100_000, settings.MaxTranslationSpeed, continuous);
+                bool timeOfImpact = engine.Time > (engine.Step - 1) * h + 1e-9; // the collide phase registers at (step − 1)·h
+                BounceContact c = contacts[k];
+                string which = $"contact {k + 1}";
+                Assert.That(c.Contact.Step, Is.EqualTo(stepsDone + engine.Step), which);
+                Assert.That(c.ResolvedStep, Is.EqualTo(c.Contact.Step), which);
+                Assert.That(c.TimeOfImpact, Is.EqualTo(timeOfImpact), which);
+                Assert.That(c.Contact.Time, Is.EqualTo(stepsDone * h + engine.Time).Within(1e-4), which);
+                Assert.That(c.Contact.BodyPosition.Y, Is.EqualTo(engine.Y).Within(1e-4), which);
+                Assert.That(c.Contact.ImpactVelocity.Y, Is.EqualTo(engine.VY).Within(1e-3), which);
+                start = c.PositionAfter;
+                velocity = c.VelocityAfter;
+                stepsDone = c.ResolvedStep;
+            }
+        }
+
         [TestCase(0.5f, 5.0f)]
         [TestCase(0.8f, 2.0f)]
         public void DroppedBall_Analytic_BouncesWithSpeedRatioEAndClosedFormTimes(float e, float height)
@@ -81,16 +111,12 @@ namespace Touchdown.Tests
             BounceResult result = Run(Flat(out _), ProbeShape.Circle(0.25f), launch, Settings(MotionModel.FixedStep, detection), Bouncy(e, 3), SurfaceMaterial.Default, contacts);
 
             Assert.That(result.Count, Is.EqualTo(3));
+            AssertRegisteredByTheEngineRule(contacts, 3, launch, Settings(MotionModel.FixedStep, detection), 0.25f);
             for (int k = 0; k < 3; k++)
             {
                 BounceContact c = contacts[k];
                 float solved = c.Contact.ImpactVelocity.Y - (c.TimeOfImpact ? 0f : h * k_G);
                 Assert.That(c.VelocityAfter.Y, Is.EqualTo(-e * solved).Within(1e-4f), $"contact {k + 1}");
-                Assert.That(c.ResolvedStep, Is.EqualTo(c.Contact.Step + (c.TimeOfImpact ? 0 : 1)));
-                // Box2D's TOI phase catches a touch only when the step ends more than 3·slop + slop/4 inside the skin.
-                float depth = (float)(c.Contact.Step * (double)h - c.Contact.Time) * -c.Contact.ImpactVelocity.Y;
-                bool expectToi = detection == CollisionDetection.Continuous && depth > 0.015f + 0.00125f;
-                Assert.That(c.TimeOfImpact, Is.EqualTo(expectToi), $"contact {k + 1} depth {depth}");
             }
             Assert.That(contacts[0].Contact.Time, Is.EqualTo(Math.Sqrt(2.0 * 4.0 / k_G)).Within(h), "first touch near the free-fall time");
         }
@@ -235,10 +261,10 @@ namespace Touchdown.Tests
             {
                 Assert.That(contacts[k].PathIndex, Is.GreaterThan(previous), $"contact {k + 1}");
                 Assert.That(path[contacts[k].PathIndex], Is.EqualTo(contacts[k].Contact.BodyPosition), $"contact {k + 1}");
-                Assert.That(path[contacts[k].PathIndex].Y, Is.EqualTo(0.25f + 0.01f).Within(1e-3f), "the touch sits one contact offset above the ground");
                 previous = contacts[k].PathIndex;
             }
             Assert.That(count, Is.EqualTo(contacts[2].PathIndex + 1), "the path ends at the last touch");
+            AssertRegisteredByTheEngineRule(contacts, 3, launch, Settings(MotionModel.FixedStep), 0.25f); // so the touches on the path are the engine's
 
             var small = new Vector2[10];
             BounceSolver.Predict(launch, Settings(MotionModel.FixedStep), Bouncy(0.7f, 3), ref caster, ref materials, ref still,
@@ -256,7 +282,7 @@ namespace Touchdown.Tests
             var materials = SurfaceMaterialTable.Uniform(SurfaceMaterial.Default);
             var contacts = new BounceContact[8];
             var settings = Settings(MotionModel.FixedStep);
-            var bounce = Bouncy(0.7f, 8);
+            var bounce = Bouncy(0.9f, 8); // from 3 m every impact of the first 8 is above 7.3·0.9⁷ ≈ 3.5 m/s: all bounce, well above the threshold
             var launch = new LaunchState(new Vector2(0f, 3f), new Vector2(1f, 0f), k_Gravity);
             BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, contacts); // warm-up (index build, JIT)
             long before = GC.GetAllocatedBytesForCurrentThread();

@@ -52,21 +52,28 @@ namespace Touchdown.Tests
         [Test]
         public void FixedStepDrop_OntoARisingPlatform_HitsTheStepTheRelativeMotionSays()
         {
-            // Fixed-step positions y_n = y0 − g·h²·n(n+1)/2 against the platform top u·n·h: the first n whose end is within
-            // the contact offset of the platform, and the touch inside that step where the relative gap closes linearly.
+            // Fixed-step positions y_n = y0 − g·h²·n(n+1)/2 against the platform top u·n·h: the gap between the body's
+            // bottom and the platform closes linearly within each step, so Box2D's registration rule applies to the gaps
+            // as to flat static ground (Reference.Box2DRegisters: TOI phase of step n once the step ends below
+            // T − slop/4, the body stopped at gap T; else the collide phase of step n + 1 once it ends within the skin).
             const float r = 0.25f, y0 = 4f, u = 2f, h = 0.02f, skin = 0.01f;
             var settings = PredictionSettings.Default;
             var caster = Caster(ProbeShape.Circle(r), new TerrainMover(Slab(new Vector2(0f, -0.5f), new Vector2(20f, 1f)), new Vector2(0f, u)));
             LandingResult result = LandingSolver.Predict(new LaunchState(new Vector2(0f, y0), Vector2.Zero, k_Gravity), settings, ref caster);
 
-            int n = 0;
-            double Gap(int k) => y0 - k_G * h * h * k * (k + 1) / 2.0 - r - skin - u * k * h;
-            while (Gap(n + 1) > 0.0)
+            double Gap(int k) => y0 - k_G * h * h * k * (k + 1) / 2.0 - r - u * k * h;
+            int n = 0, step = 0;
+            double fraction = 0.0, gap = 0.0;
+            while (step == 0 && n < 1000)
+            {
                 n++;
-            double f = Gap(n) / (Gap(n) - Gap(n + 1));
+                Reference.Box2DRegisters(n, Gap(n - 1), Gap(n), skin, out step, out fraction, out gap);
+            }
+            double time = (n - 1 + fraction) * h;
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
-            Assert.That(result.Step, Is.EqualTo(n + 1));
-            Assert.That(result.Time, Is.EqualTo((n + f) * h).Within(1e-5));
+            Assert.That(result.Step, Is.EqualTo(step));
+            Assert.That(result.Time, Is.EqualTo(time).Within(1e-5));
+            Assert.That(result.BodyPosition.Y, Is.EqualTo(u * time + r + gap).Within(1e-4), "the body, the gap the rule says above the platform then");
         }
 
         [Test]

@@ -74,14 +74,16 @@ namespace Touchdown.Tests
         /// phase of step n when the step ends below T − tolerance, T = max(slop, skin − 3·slop) and tolerance = slop/4
         /// (both capped by the skin), the body stopped at height T; otherwise the collide phase of step n + 1 when the step
         /// ends within the skin, at the height it ended. <paramref name="fraction"/> is where along the step the body is then.
+        /// Discrete collision (<paramref name="continuous"/> false) has no TOI phase: only the collide phase registers.
         /// </summary>
-        public static bool Box2DRegisters(int n, double y, double next, double skin, out int step, out double fraction, out double height)
+        public static bool Box2DRegisters(int n, double y, double next, double skin, out int step, out double fraction, out double height,
+            bool continuous = true)
         {
             double target = Math.Min(skin, Math.Max(LinearSlop, skin - 3 * LinearSlop));
             double tolerance = Math.Min(LinearSlop / 4, target);
             step = 0;
             fraction = height = double.NaN;
-            if (next <= target - tolerance)
+            if (continuous && next <= target - tolerance)
             {
                 step = n;
                 fraction = Math.Max(0, (y - target) / (y - next));
@@ -101,11 +103,12 @@ namespace Touchdown.Tests
         /// <summary>
         /// Box2D v2.4's recurrence for a free body, from scratch in double: per step v = (v + h·a)/(1 + h·c), speed capped,
         /// x += h·v, until <see cref="Box2DRegisters"/> says the engine registers the contact with the ground y =
-        /// <paramref name="groundY"/>. Returns that step, the time and place of the body then, and its velocity.
+        /// <paramref name="groundY"/> (in the mode <paramref name="continuous"/> says). Returns that step, the time and place
+        /// of the body then, and its velocity in the step that reached the ground.
         /// </summary>
         public static (int Step, double Time, double X, double VY, double Y) Box2DOnFlatGround(
             Vector2 p0, Vector2 v0, Vector2 g, double h, double damping, double skin, double groundY, int maxSteps,
-            double maxSpeed = double.PositiveInfinity)
+            double maxSpeed = double.PositiveInfinity, bool continuous = true)
         {
             double x = p0.X, y = p0.Y, vx = v0.X, vy = v0.Y;
             for (int n = 1; n <= maxSteps; n++)
@@ -115,7 +118,7 @@ namespace Touchdown.Tests
                 double speed = Math.Sqrt(vx * vx + vy * vy);
                 if (speed > maxSpeed) { vx *= maxSpeed / speed; vy *= maxSpeed / speed; }
                 double nx = x + h * vx, ny = y + h * vy;
-                if (Box2DRegisters(n, y - groundY, ny - groundY, skin, out int step, out double f, out double height))
+                if (Box2DRegisters(n, y - groundY, ny - groundY, skin, out int step, out double f, out double height, continuous))
                     return (step, (n - 1 + f) * h, x + f * (nx - x), vy, groundY + height);
                 x = nx; y = ny;
             }
