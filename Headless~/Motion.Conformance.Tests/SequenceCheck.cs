@@ -35,16 +35,19 @@ namespace Touchdown.Motion.Conformance.Tests
             {
                 BounceContact p = predicted[k];
                 EngineContact e = engine.Contacts[k];
+                float place = Vector2.Distance(p.ResolvedPosition, e.BodyPosition);
+                bool sameStep = p.ResolvedStep == e.Step;
+                float velocityError = sameStep ? Vector2.Distance(p.VelocityAfter, engine.Velocities[e.Step]) : 0f;
+                float after = sameStep ? Vector2.Distance(p.PositionAfter, engine.Positions[e.Step]) : 0f;
+                float speed = p.Contact.ImpactVelocity.Length();
+                SequenceReport.Record(p.ResolvedStep - e.Step, place, after, speed > 0f ? velocityError / speed : 0f);
                 Assert.That(p.ResolvedStep, Is.EqualTo(e.Step).Within(1), $"contact {k + 1} step\n{log}");
-                Assert.That(Vector2.Distance(p.ResolvedPosition, e.BodyPosition), Is.LessThanOrEqualTo(PlaceTolerance),
-                    $"contact {k + 1} body position\n{log}");
-                if (p.ResolvedStep != e.Step)
+                Assert.That(place, Is.LessThanOrEqualTo(PlaceTolerance), $"contact {k + 1} body position\n{log}");
+                if (!sameStep)
                     continue; // a step apart the velocities differ by one step of gravity: the place check above is the claim
-                float tolerance = RelativeVelocityTolerance * p.Contact.ImpactVelocity.Length() + AbsoluteVelocityTolerance;
-                Assert.That(Vector2.Distance(p.VelocityAfter, engine.Velocities[e.Step]), Is.LessThanOrEqualTo(tolerance),
-                    $"contact {k + 1} velocity after\n{log}");
-                Assert.That(Vector2.Distance(p.PositionAfter, engine.Positions[e.Step]), Is.LessThanOrEqualTo(PlaceTolerance),
-                    $"contact {k + 1} position after\n{log}");
+                float tolerance = RelativeVelocityTolerance * speed + AbsoluteVelocityTolerance;
+                Assert.That(velocityError, Is.LessThanOrEqualTo(tolerance), $"contact {k + 1} velocity after\n{log}");
+                Assert.That(after, Is.LessThanOrEqualTo(PlaceTolerance), $"contact {k + 1} position after\n{log}");
             }
         }
 

@@ -20,13 +20,14 @@ namespace Touchdown
         public readonly Vector2 VelocityAfter;
 
         /// <summary>
-        /// Fixed-step model: the 1-based physics step in which the engine applies the contact impulse; the same step as
-        /// <see cref="LandingResult.Step"/> when the time-of-impact phase catches the touch, the next one otherwise
-        /// (see <see cref="TimeOfImpact"/>). Other models: <see cref="LandingResult.Step"/>.
+        /// The 1-based physics step, from the start of the sequence, in which the engine applies the contact impulse. In the
+        /// fixed-step model that is the step in which it registers the contact, <see cref="LandingResult.Step"/> of
+        /// <see cref="Contact"/> (in its time-of-impact phase or its collide phase, see <see cref="TimeOfImpact"/>); in the
+        /// other models the step containing the touch time.
         /// </summary>
         public readonly int ResolvedStep;
 
-        /// <summary>Where the body is when the engine resolves the contact (world units): the time-of-impact pose after its push-out, or the end of the touching step.</summary>
+        /// <summary>Where the body is when the engine resolves the contact (world units): the time-of-impact pose after its push-out, or the pose the collide phase registered (the contact's body position).</summary>
         public readonly Vector2 ResolvedPosition;
 
         /// <summary>Body position at the end of <see cref="ResolvedStep"/> (world units): where the next flight starts.</summary>
@@ -41,7 +42,7 @@ namespace Touchdown
         /// <summary>True when restitution applied (the approach speed exceeded the bounce threshold and the restitution is positive).</summary>
         public readonly bool Bounced;
 
-        /// <summary>True when the engine's continuous phase resolves the contact inside the touching step (Box2D's <c>SolveTOI</c>).</summary>
+        /// <summary>True when the engine's time-of-impact phase registers and resolves the contact inside its step (Box2D's <c>SolveTOI</c>); false when the collide phase does, at the pose the previous step ended at.</summary>
         public readonly bool TimeOfImpact;
 
         /// <summary>Index of the touch's body position in the path buffer of the overload that writes one; −1 without a path or when the buffer filled before it.</summary>
