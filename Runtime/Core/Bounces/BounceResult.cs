@@ -12,7 +12,7 @@ namespace Touchdown
         /// <summary>True when the buffer filled before the sequence ended (<see cref="BounceStatus.BufferFull"/>): it holds the first contacts.</summary>
         public readonly bool Truncated;
 
-        /// <summary>Casts issued over all flights.</summary>
+        /// <summary>Casts issued over all flights, and by the fixed-step model one per collide-phase contact to measure its depth.</summary>
         public readonly int CastCount;
 
         /// <summary>Seconds from the start to where the sequence stopped: the last contact's resolution, or the time limit.</summary>
