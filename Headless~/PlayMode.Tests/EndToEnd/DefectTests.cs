@@ -82,7 +82,7 @@ namespace Touchdown.Tests.Headless
             Assert.That(touched, Is.GreaterThan(0), "the engine: the body hits the underside");
             Assert.That(prediction.Collider, Is.SameAs(platform), $"status {prediction.Status}");
             Assert.That(prediction.Surface, Is.EqualTo(SurfaceKind.Ceiling));
-            Assert.That(touched, Is.EqualTo(prediction.Step + 1), "the prediction's step, one Simulate call before the engine's contact");
+            Assert.That(touched, Is.EqualTo(prediction.Step), "the engine registers the contact during Simulate call Step");
         }
 
         [Test]

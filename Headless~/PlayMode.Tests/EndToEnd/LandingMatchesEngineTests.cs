@@ -6,15 +6,13 @@ namespace Touchdown.Tests.Headless
 {
     /// <summary>
     /// The prediction against the engine: for every CastShape, both collision detection modes and six surfaces, the predicted
-    /// Step and Point must be the step and contact at which the twin's Box2D sends OnCollisionEnter2D. Box2D finds contacts at
-    /// the start of a step from the poses the previous step left, so the message for the prediction's Step i comes during
-    /// Simulate call i + 1 (see LandingPredictorContactTests). Point tolerance as there: one step's travel plus the contact
-    /// offset. Truth is the engine: where the core's model of a mode differs, the case fails and says by how many steps.
+    /// Step and Point must be the step and contact at which the twin's Box2D sends OnCollisionEnter2D. Step is the Simulate
+    /// call during which the engine registers the contact, in the body's collision detection mode (how-it-works.md, "When the
+    /// engine registers the contact"), so the message for Step i comes during Simulate call i. Point tolerance: one step's
+    /// travel plus the contact offset. Truth is the engine: where the core's model of a mode differs, the case fails and says by how many steps.
     /// </summary>
     public sealed class LandingMatchesEngineTests : PhysicsWorldFixture
     {
-        const int k_TouchLag = 1;
-
         static IEnumerable<TestCaseData> Cases()
         {
             foreach (CastShape shape in (CastShape[])System.Enum.GetValues(typeof(CastShape)))
@@ -55,7 +53,7 @@ namespace Touchdown.Tests.Headless
             Assert.That(recorder.Entries.Count, Is.GreaterThan(0), "the engine sent no OnCollisionEnter2D");
             ContactRecorder.Entry first = recorder.Entries[0];
             Assert.That(first.Other, Is.SameAs(expected), $"first contact with {first.Other.name}");
-            Assert.That(first.Step, Is.EqualTo(prediction.Step + k_TouchLag),
+            Assert.That(first.Step, Is.EqualTo(prediction.Step),
                 $"predicted step {prediction.Step} (t = {prediction.Time:F4} s); OnCollisionEnter2D during Simulate call {first.Step}");
             float tolerance = prediction.ImpactVelocity.magnitude * Step + Physics2D.defaultContactOffset;
             Assert.That((first.Point - prediction.Point).magnitude, Is.LessThanOrEqualTo(tolerance),

@@ -76,9 +76,9 @@ namespace Touchdown.Tests.Headless
                 compared++;
                 Assert.That(prediction.Status, Is.EqualTo(LandingStatus.Landed), $"take-off at step {step}");
                 Assert.That(prediction.Collider, Is.SameAs(landing.Other), $"take-off at step {step}");
-                // The prediction ran in FixedUpdate of step S, from the state before S's physics: its Step i is the state after
-                // steps S ... S + i − 1, and the engine's Enter comes in the next step, S + i (contacts are found at a step's start).
-                Assert.That(landing.Step, Is.EqualTo(step + prediction.Step), $"take-off in step {step}, predicted step {prediction.Step}");
+                // The prediction ran in FixedUpdate of step S, from the state before S's physics: its Step i is the i-th physics
+                // step from there, S + i − 1, and the engine's Enter comes during that step.
+                Assert.That(landing.Step, Is.EqualTo(step + prediction.Step - 1), $"take-off in step {step}, predicted step {prediction.Step}");
             }
             Assert.That(compared, Is.GreaterThanOrEqualTo(4));
             Assert.That(level.Contacts.Entries.Exists(e => e.Other == level.Platform), Is.True, "some jumps land on the platform");

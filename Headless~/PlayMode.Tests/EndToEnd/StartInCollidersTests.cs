@@ -39,7 +39,7 @@ namespace Touchdown.Tests.Headless
 
             Assert.That(prediction.Status, Is.EqualTo(LandingStatus.Landed));
             Assert.That(prediction.Collider, Is.SameAs(ground));
-            Assert.That(touched, Is.EqualTo(prediction.Step + 1));
+            Assert.That(touched, Is.EqualTo(prediction.Step), "OnCollisionEnter2D during Simulate call Step");
         }
 
         [TestCase(true, TestName = "QueriesStartInCollidersOff_RestingBody_ShapeCastsHonourTrue_ReportsContactOrDueLanding")]
