@@ -31,11 +31,13 @@ namespace Touchdown.Tests
 
             bool landed = predictor.TryPredictLanding(new Vector2(0f, 3f), Vector2.zero, out LandingPrediction prediction);
 
-            // The ray is inflated by the contact offset: the step is the first whose point is within that offset of y = 0.
-            int expected = LandingPredictorContactTests.FirstStepAtOrBelow(3.0, 0.0, Gravity.y, Step, 0.0, Physics2D.defaultContactOffset);
+            // The ray is inflated by the contact offset. Without a Rigidbody2D the prediction takes Unity's default, Discrete: the
+            // collide phase of the step after the first pose within that offset of y = 0 registers it.
+            int within = LandingPredictorContactTests.FirstStepAtOrBelow(3.0, 0.0, Gravity.y, Step, 0.0, Physics2D.defaultContactOffset);
             Assert.That(landed, Is.True, $"status {prediction.Status}");
             Assert.That(prediction.Collider, Is.SameAs(ground));
-            Assert.That(prediction.Step, Is.EqualTo(expected));
+            Assert.That(prediction.Step, Is.EqualTo(within + 1));
+            Assert.That(prediction.Time, Is.EqualTo(within * Step).Within(1e-5f), "the instant of the pose the engine registers");
         }
 
         [Test]

@@ -13,7 +13,7 @@ namespace UnityTwin
     /// A query starting inside a collider reports it at distance 0 with the normal opposite to the direction when
     /// Physics2D.queriesStartInColliders is true (for shape casts see PhysicsSwitches.ShapeCastsHonourStartInColliders).
     /// </summary>
-    internal static class PhysicsQueries
+    internal static partial class PhysicsQueries
     {
         const int k_MaxCandidates = 1024;
         const float k_MaxDistance = 1e5f;   // world units; Unity's Mathf.Infinity is cut here

@@ -27,6 +27,15 @@ namespace UnityEngine
         public int CapsuleCast(Vector2 origin, Vector2 size, CapsuleDirection2D capsuleDirection, float angle, Vector2 direction, float distance, RaycastHit2D[] results, int layerMask = Physics2D.DefaultRaycastLayers) =>
             CapsuleCast(origin, size, capsuleDirection, angle, direction, distance, Legacy(layerMask), results);
 
+        public int OverlapPoint(Vector2 point, ContactFilter2D contactFilter, Collider2D[] results) =>
+            IsValid() ? PhysicsQueries.Overlap(CastProxy.Circle(point, 0f), contactFilter, results) : 0;
+        public int OverlapCircle(Vector2 point, float radius, ContactFilter2D contactFilter, Collider2D[] results) =>
+            IsValid() ? PhysicsQueries.Overlap(CastProxy.Circle(point, radius), contactFilter, results) : 0;
+        public int OverlapBox(Vector2 point, Vector2 size, float angle, ContactFilter2D contactFilter, Collider2D[] results) =>
+            IsValid() ? PhysicsQueries.Overlap(CastProxy.Box(point, size, angle), contactFilter, results) : 0;
+        public int OverlapCapsule(Vector2 point, Vector2 size, CapsuleDirection2D direction, float angle, ContactFilter2D contactFilter, Collider2D[] results) =>
+            IsValid() ? PhysicsQueries.Overlap(CastProxy.Capsule(point, size, direction, angle), contactFilter, results) : 0;
+
         static ContactFilter2D Legacy(int layerMask) => ContactFilter2D.CreateLegacyFilter(layerMask, float.NegativeInfinity, float.PositiveInfinity);
 
         internal bool Simulate(float deltaTime, int simulationLayers = Physics2D.AllLayers)

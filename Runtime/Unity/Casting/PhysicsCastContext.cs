@@ -31,6 +31,7 @@ namespace Touchdown
         const float k_MinSeparation = 1e-5f;        // world units; closer than this the centre counts as inside
 
         readonly RaycastHit2D[] m_Hits;
+        readonly Collider2D[] m_Overlaps;
         readonly Collider2D[] m_SurfaceLog = new Collider2D[SurfaceLogCapacity];
         int m_LoggedHits;
         PhysicsScene2D m_Scene;
@@ -51,6 +52,7 @@ namespace Touchdown
             if (hitCapacity < 1)
                 throw new ArgumentException("The hit buffer needs at least one entry.", nameof(hitCapacity));
             m_Hits = new RaycastHit2D[hitCapacity];
+            m_Overlaps = new Collider2D[hitCapacity];
         }
 
         /// <summary>Entries in the preallocated hit buffer.</summary>
@@ -142,47 +144,66 @@ namespace Touchdown
                 length = k_MinSweepLength;
             int count = shape.Cast(m_Scene, origin, direction, length, inflation, m_Filter, m_Hits);
 
-            int best = -1;
-            float bestDistance = float.PositiveInfinity;
-            Vector2 bestNormal = default;
+            var best = new Candidate { Distance = float.PositiveInfinity };
             for (int i = 0; i < count; i++)
             {
                 RaycastHit2D candidate = m_Hits[i];
-                Collider2D collider = candidate.collider;
-                if (collider == null || IsOwn(collider) || (!m_Filter.useTriggers && collider.isTrigger))
-                    continue;
-                float distance = candidate.distance;
-                Vector2 normal = candidate.normal;
-                if (!query.Conservative)
+                Consider(candidate.collider, candidate.distance, candidate.normal, candidate.point, candidate.centroid, query.Conservative,
+                    origin, direction, stationary, ref best);
+            }
+            if (!query.Conservative && !m_SeesStartOverlaps)
+            {
+                // With Physics2D.queriesStartInColliders off a cast may hide what it starts in (Unity only says so for rays): an
+                // overlap query, which that setting never affects, finds the surfaces the probe already touches.
+                int overlaps = shape.Overlap(m_Scene, origin, inflation, m_Filter, m_Overlaps);
+                for (int i = 0; i < overlaps; i++)
                 {
-                    if (distance <= 0f)
-                    {
-                        if (!AcceptStartedInside(collider, origin, direction, stationary, ref normal))
-                            continue;
-                    }
-                    else if (stationary)
-                        continue; // a probe that does not move cannot reach what it does not already touch
-                    else if (Vector2.Dot(normal, direction) >= 0f || (m_OneWayPlatforms && PassesThrough(collider, normal)))
-                        continue;
-                }
-                if (distance < bestDistance)
-                {
-                    best = i;
-                    bestDistance = distance;
-                    bestNormal = normal;
+                    Collider2D collider = m_Overlaps[i];
+                    if (collider != null)
+                        Consider(collider, 0f, -direction, collider.ClosestPoint(origin), origin, false, origin, direction, stationary, ref best);
+                    m_Overlaps[i] = null; // hold no references between predictions
                 }
             }
-            if (best < 0)
+            if (best.Collider == null)
                 return false;
 
-            RaycastHit2D chosen = m_Hits[best];
-            bool startedInside = bestDistance <= 0f;
-            float fraction = startedInside ? 0f : Math.Min(1f, bestDistance / length);
+            bool startedInside = best.Distance <= 0f;
+            float fraction = startedInside ? 0f : Math.Min(1f, best.Distance / length);
             // centroid is the cast shape's centre at contact (the point itself for a plain ray): remove the offset to get the probe centre.
-            Vector2 centre = startedInside ? centreStart : chosen.centroid - shape.Offset;
-            hit = new CastHit(chosen.point.ToNumerics(), bestNormal.ToNumerics(), centre.ToNumerics(), fraction,
-                Log(chosen.collider), startedInside);
+            Vector2 centre = startedInside ? centreStart : best.Centroid - shape.Offset;
+            hit = new CastHit(best.Point.ToNumerics(), best.Normal.ToNumerics(), centre.ToNumerics(), fraction,
+                Log(best.Collider), startedInside);
             return true;
+        }
+
+        // The nearest qualifying hit of one sweep so far.
+        struct Candidate
+        {
+            public Collider2D Collider;
+            public float Distance;
+            public Vector2 Normal, Point, Centroid;
+        }
+
+        // Applies the hit rules to one reported collider (distance 0: the probe starts touching it) and keeps it when nearest.
+        void Consider(Collider2D collider, float distance, Vector2 normal, Vector2 point, Vector2 centroid, bool conservative,
+            Vector2 origin, Vector2 direction, bool stationary, ref Candidate best)
+        {
+            if (collider == null || IsOwn(collider) || (!m_Filter.useTriggers && collider.isTrigger))
+                return;
+            if (!conservative)
+            {
+                if (distance <= 0f)
+                {
+                    if (!AcceptStartedInside(collider, origin, direction, stationary, ref normal))
+                        return;
+                }
+                else if (stationary)
+                    return; // a probe that does not move cannot reach what it does not already touch
+                else if (Vector2.Dot(normal, direction) >= 0f || (m_OneWayPlatforms && PassesThrough(collider, normal)))
+                    return;
+            }
+            if (distance < best.Distance)
+                best = new Candidate { Collider = collider, Distance = distance, Normal = normal, Point = point, Centroid = centroid };
         }
 
         bool IsOwn(Collider2D collider)

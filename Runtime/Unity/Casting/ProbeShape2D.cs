@@ -146,6 +146,36 @@ namespace Touchdown
             }
         }
 
+        /// <summary>
+        /// The colliders the probe, inflated by <paramref name="inflation"/>, overlaps at <paramref name="origin"/>: an overlap
+        /// query, which <c>Physics2D.queriesStartInColliders</c> does not affect. Allocation-free.
+        /// </summary>
+        /// <param name="scene">The physics scene to query.</param>
+        /// <param name="origin">The probe's centre.</param>
+        /// <param name="inflation">Added to the shape on every side, ≥ 0.</param>
+        /// <param name="filter">Which colliders count.</param>
+        /// <param name="results">Caller-owned buffer.</param>
+        /// <returns>Colliders written to <paramref name="results"/>.</returns>
+        internal int Overlap(PhysicsScene2D scene, Vector2 origin, float inflation, ContactFilter2D filter, Collider2D[] results)
+        {
+            Vector2 grow = new Vector2(2f * inflation, 2f * inflation);
+            switch (Kind)
+            {
+                case CastShape.Ray:
+                    return inflation > 0f
+                        ? scene.OverlapCircle(origin, inflation, filter, results)
+                        : scene.OverlapPoint(origin, filter, results);
+                case CastShape.Circle:
+                    return scene.OverlapCircle(origin, Radius + inflation, filter, results);
+                case CastShape.Capsule:
+                    return scene.OverlapCapsule(origin, Size + grow, Direction, Angle, filter, results);
+                case CastShape.Box:
+                    return scene.OverlapBox(origin, Size + grow, Angle, filter, results);
+                default:
+                    return 0;
+            }
+        }
+
         static bool Finite(float value) => !float.IsNaN(value) && !float.IsInfinity(value);
     }
 }
