@@ -74,6 +74,9 @@ namespace Touchdown
         /// The core settings this component predicts with, read now: the serialized fields plus <c>Time.fixedDeltaTime</c>,
         /// <c>Physics2D.defaultContactOffset</c>, <c>Physics2D.maxTranslationSpeed</c> and the Rigidbody2D's
         /// <c>collisionDetectionMode</c> (Discrete, Unity's default, without a Rigidbody2D). The one place fields map to the core.
+        /// The contact skin is the pair's, as Box2D sums it: <c>defaultContactOffset</c> for the surface (polygon, box or edge),
+        /// plus as much again for a <see cref="CastShape.Box"/> probe, whose polygon carries the same skin (a circle's or
+        /// capsule's radius is its whole size, and a ray stands for such a body's foot).
         /// </summary>
         public PredictionSettings Settings
         {
@@ -89,7 +92,7 @@ namespace Touchdown
                 settings.TimeStep = m_TimeStep;
                 settings.MaxSteps = m_MaxSteps;
                 settings.MaxTime = m_MaxTime;
-                settings.ContactOffset = Physics2D.defaultContactOffset;
+                settings.ContactOffset = (m_CastShape == CastShape.Box ? 2f : 1f) * Physics2D.defaultContactOffset;
                 settings.MaxTranslationSpeed = Physics2D.maxTranslationSpeed;
                 settings.MaxGroundAngle = m_MaxGroundAngle;
                 settings.TerminalSpeed = m_TerminalSpeed > 0f ? m_TerminalSpeed : float.PositiveInfinity;

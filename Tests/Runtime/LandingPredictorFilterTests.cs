@@ -67,8 +67,11 @@ namespace Touchdown.Tests
             Assert.That(prediction.Status, Is.EqualTo(LandingStatus.Landed));
             Assert.That(prediction.Collider, Is.SameAs(platform));
             Assert.That(prediction.Normal.y, Is.GreaterThan(0.99f), "landed on the top face, not the underside");
+            // The body is Discrete (the default): BodyPosition is the first pose within the contact offset of the top, which lies
+            // at most one step's fall below it.
             float restingHeight = 2.5f + k_Radius;
-            Assert.That(prediction.BodyPosition.y, Is.EqualTo(restingHeight).Within(2f * Physics2D.defaultContactOffset + 1e-3f));
+            float fall = System.Math.Abs(prediction.ImpactVelocity.y) * Step;
+            Assert.That(prediction.BodyPosition.y, Is.InRange(restingHeight - fall, restingHeight + Physics2D.defaultContactOffset + 1e-3f));
 
             // Physics agrees: well after the predicted step the body rests on the platform's top.
             for (int i = 0; i < prediction.Step + 50; i++)

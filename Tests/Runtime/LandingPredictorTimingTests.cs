@@ -48,12 +48,11 @@ namespace Touchdown.Tests
         }
 
         [Test]
-        public void BoxProbe_BoxBodyDropOntoBox_FirstTouchWithinOneStepOfPrediction()
+        public void BoxProbe_BoxBodyDropOntoBox_FirstTouchInThePredictedStep()
         {
             // Box2D gives every polygon a skin, so two boxes touch when their cores come within the SUM of both skins
-            // (2 × defaultContactOffset), while the predictor inflates by one offset. A Discrete body (the default) is
-            // registered by the collide phase after the first pose within that distance: the predicted step itself, or one
-            // step earlier when a pose lay between one and two offsets from the ground.
+            // (2 × defaultContactOffset); a Box probe predicts with that skin. A Discrete body (the default) is registered by
+            // the collide phase of the step after the first pose within it: the predicted step itself.
             BoxCollider2D ground = CreateBox("Ground", new Vector2(0f, -0.5f), new Vector2(20f, 1f));
             LandingPredictor predictor = CreateBody("Body", new Vector2(0f, 2.5f), new Vector2(0.5f, 0f));
             BoxCollider2D body = predictor.gameObject.AddComponent<BoxCollider2D>();
@@ -66,7 +65,7 @@ namespace Touchdown.Tests
             int touched = SimulateUntilTouching(body, ground);
 
             Assert.That(prediction.HasLanded, Is.True, $"status {prediction.Status}");
-            Assert.That(touched, Is.InRange(prediction.Step - 1, prediction.Step), $"predicted step {prediction.Step}, first touching Simulate call {touched}");
+            Assert.That(touched, Is.EqualTo(prediction.Step), $"predicted step {prediction.Step}, first touching Simulate call {touched}");
         }
     }
 }

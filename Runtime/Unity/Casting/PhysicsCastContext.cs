@@ -29,6 +29,8 @@ namespace Touchdown
 
         const float k_MinSweepLength = 1e-6f;       // world units; shorter sweeps cannot move into anything
         const float k_MinSeparation = 1e-5f;        // world units; closer than this the centre counts as inside
+        const float k_FaceProbeReach = 0.25f;       // world units; first distance a point inside is pushed out to find a face
+        const float k_MaxFaceProbeReach = 4096f;    // world units; colliders larger than this are not probed further
 
         readonly RaycastHit2D[] m_Hits;
         readonly Collider2D[] m_Overlaps;
@@ -194,7 +196,7 @@ namespace Touchdown
             {
                 if (distance <= 0f)
                 {
-                    if (!AcceptStartedInside(collider, origin, direction, stationary, ref normal))
+                    if (!AcceptStartedInside(collider, origin, direction, stationary, ref normal, ref point))
                         return;
                 }
                 else if (stationary)
@@ -214,19 +216,66 @@ namespace Touchdown
         }
 
         // Unity reports a probe that starts overlapping with distance 0 and the normal = −direction, which cannot tell entering from
-        // leaving. The direction from the collider's closest point to the shape centre can: moving along it means leaving.
-        bool AcceptStartedInside(Collider2D collider, Vector2 centre, Vector2 direction, bool stationary, ref Vector2 normal)
+        // leaving. The direction from the collider's closest point to the shape centre can: moving along it means leaving. A centre
+        // inside the collider (a ray's is the reported point) is put on the collider's nearest face.
+        bool AcceptStartedInside(Collider2D collider, Vector2 centre, Vector2 direction, bool stationary, ref Vector2 normal, ref Vector2 point)
         {
-            Vector2 away = centre - collider.ClosestPoint(centre);
+            Vector2 closest = collider.ClosestPoint(centre);
+            Vector2 away = centre - closest;
             float separation = away.magnitude;
             bool oneWay = m_OneWayPlatforms && IsOneWay(collider);
             if (!(separation > k_MinSeparation))
-                return !oneWay; // centre inside the collider: a one-way platform is being passed through; anything else holds the body
+            {
+                // Centre inside: Box2D separates a point from a polygon along the face it penetrates least, so that face's normal
+                // decides, for a one-way platform, whether the body is passing through it or has landed in it.
+                NearestFace(collider, centre, out Vector2 face, out Vector2 onFace);
+                if (oneWay && ((!stationary && Vector2.Dot(face, direction) >= 0f) || PassesThrough(collider, face)))
+                    return false;
+                normal = face;
+                point = onFace;
+                return true;
+            }
             Vector2 outward = away / separation;
             if ((!stationary && Vector2.Dot(outward, direction) >= 0f) || (oneWay && PassesThrough(collider, outward)))
                 return false;
             normal = outward;
             return true;
+        }
+
+        // The face of the collider nearest to a point inside it, among the four faces square to the collider's transform (a
+        // BoxCollider2D's, exactly): ClosestPoint from a point pushed out through each face gives its depth along that axis.
+        static void NearestFace(Collider2D collider, Vector2 inside, out Vector2 normal, out Vector2 point)
+        {
+            Vector2 up = ((Vector2)collider.transform.up).normalized;
+            if (!(up.sqrMagnitude > 0.5f))
+                up = Vector2.up;
+            normal = up;
+            point = inside;
+            float least = float.PositiveInfinity;
+            for (int side = 0; side < 4; side++)
+            {
+                Vector2 axis = side == 0 ? up : side == 1 ? -up : side == 2 ? new Vector2(up.y, -up.x) : new Vector2(-up.y, up.x);
+                float depth = DepthAlong(collider, inside, axis);
+                if (depth < least)
+                {
+                    least = depth;
+                    normal = axis;
+                    point = inside + depth * axis;
+                }
+            }
+        }
+
+        // How far the collider's surface lies from an inside point along a unit axis (+∞ when it could not be left within the reach).
+        static float DepthAlong(Collider2D collider, Vector2 inside, Vector2 axis)
+        {
+            for (float reach = k_FaceProbeReach; reach <= k_MaxFaceProbeReach; reach *= 2f)
+            {
+                Vector2 outside = inside + reach * axis;
+                Vector2 surface = collider.ClosestPoint(outside);
+                if ((outside - surface).sqrMagnitude > k_MinSeparation * k_MinSeparation)
+                    return Math.Max(0f, Vector2.Dot(surface - inside, axis));
+            }
+            return float.PositiveInfinity;
         }
 
         bool PassesThrough(Collider2D collider, Vector2 normal) =>
