@@ -75,8 +75,9 @@ namespace Touchdown
         /// <c>Physics2D.defaultContactOffset</c>, <c>Physics2D.maxTranslationSpeed</c> and the Rigidbody2D's
         /// <c>collisionDetectionMode</c> (Discrete, Unity's default, without a Rigidbody2D). The one place fields map to the core.
         /// The contact skin is the pair's, as Box2D sums it: <c>defaultContactOffset</c> for the surface (polygon, box or edge),
-        /// plus as much again for a <see cref="CastShape.Box"/> probe, whose polygon carries the same skin (a circle's or
-        /// capsule's radius is its whole size, and a ray stands for such a body's foot).
+        /// plus as much again for every probe but a ray: a box's polygon carries that skin, and circles and capsules are cast
+        /// that much thinner (their radius is their whole size in Box2D; only the sum decides the contact, and so the
+        /// time-of-impact target matches). A ray is a point with no skin of its own.
         /// </summary>
         public PredictionSettings Settings
         {
@@ -92,7 +93,7 @@ namespace Touchdown
                 settings.TimeStep = m_TimeStep;
                 settings.MaxSteps = m_MaxSteps;
                 settings.MaxTime = m_MaxTime;
-                settings.ContactOffset = (m_CastShape == CastShape.Box ? 2f : 1f) * Physics2D.defaultContactOffset;
+                settings.ContactOffset = (m_CastShape == CastShape.Ray ? 1f : 2f) * Physics2D.defaultContactOffset;
                 settings.MaxTranslationSpeed = Physics2D.maxTranslationSpeed;
                 settings.MaxGroundAngle = m_MaxGroundAngle;
                 settings.TerminalSpeed = m_TerminalSpeed > 0f ? m_TerminalSpeed : float.PositiveInfinity;

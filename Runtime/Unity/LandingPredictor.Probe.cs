@@ -25,18 +25,20 @@ namespace Touchdown
             }
         }
 
-        // The serialized primitive, its offset turned with the body and measured from the centre of mass.
+        // The serialized primitive, its offset turned with the body and measured from the centre of mass; round shapes without
+        // the skin that Settings adds to the contact skin instead (ProbeShape2D.WithoutSkin).
         ProbeShape2D PrimitiveShape(Vector2 centerOfMassOffset, float rotation)
         {
             double radians = rotation * (Math.PI / 180.0);
             double cos = Math.Cos(radians), sin = Math.Sin(radians);
             Vector2 turned = new Vector2((float)(m_ProbeOffset.x * cos - m_ProbeOffset.y * sin), (float)(m_ProbeOffset.x * sin + m_ProbeOffset.y * cos));
             Vector2 offset = turned - centerOfMassOffset;
+            float skin = Physics2D.defaultContactOffset;
             switch (m_CastShape)
             {
                 case CastShape.Ray: return ProbeShape2D.Ray(offset);
-                case CastShape.Circle: return ProbeShape2D.Circle(offset, m_ProbeRadius);
-                case CastShape.Capsule: return ProbeShape2D.Capsule(offset, m_ProbeSize, m_CapsuleDirection, rotation);
+                case CastShape.Circle: return ProbeShape2D.Circle(offset, m_ProbeRadius).WithoutSkin(skin);
+                case CastShape.Capsule: return ProbeShape2D.Capsule(offset, m_ProbeSize, m_CapsuleDirection, rotation).WithoutSkin(skin);
                 case CastShape.Box: return ProbeShape2D.Box(offset, m_ProbeSize, rotation);
                 default: return ProbeShape2D.Circle(offset, 0f); // an undefined value: invalid on purpose, so the probe is unsupported
             }
@@ -63,15 +65,16 @@ namespace Touchdown
                 for (int i = 0; i < total; i++)
                     m_Colliders[i] = m_OwnColliders[i];
             }
+            float skin = Physics2D.defaultContactOffset;
             int count = 0;
             for (int i = 0; i < total && i < MaxAttachedColliders; i++)
             {
                 Collider2D collider = m_Colliders[i];
                 if (collider == null || !collider.enabled || collider.isTrigger)
                     continue;
-                if (!ProbeShape2D.TryFromCollider(collider, currentCentre, out m_Shapes[count]))
+                if (!ProbeShape2D.TryFromCollider(collider, currentCentre, out ProbeShape2D shape))
                     return 0;
-                count++;
+                m_Shapes[count++] = shape.WithoutSkin(skin);
             }
             return count;
         }

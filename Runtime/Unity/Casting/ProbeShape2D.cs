@@ -147,6 +147,28 @@ namespace Touchdown
         }
 
         /// <summary>
+        /// This shape described as Box2D sums contact distances: a circle's or capsule's radius less <paramref name="skin"/>, to be
+        /// cast with <paramref name="skin"/> more contact skin (only the sum of radii and skins decides a contact, and Box2D's
+        /// time-of-impact target then matches the core's). Rays and boxes, whose own rounding is at most a skin, are unchanged.
+        /// A round shape thinner than two skins keeps at least half its radius.
+        /// </summary>
+        /// <param name="skin">The skin to move from the shape into the contact skin (≥ 0).</param>
+        /// <returns>The shape to cast.</returns>
+        internal ProbeShape2D WithoutSkin(float skin)
+        {
+            switch (Kind)
+            {
+                case CastShape.Circle:
+                    return Circle(Offset, Math.Max(Radius - skin, 0.5f * Radius));
+                case CastShape.Capsule:
+                    var size = new Vector2(Math.Max(Size.x - 2f * skin, 0.5f * Size.x), Math.Max(Size.y - 2f * skin, 0.5f * Size.y));
+                    return Capsule(Offset, size, Direction, Angle);
+                default:
+                    return this;
+            }
+        }
+
+        /// <summary>
         /// The colliders the probe, inflated by <paramref name="inflation"/>, overlaps at <paramref name="origin"/>: an overlap
         /// query, which <c>Physics2D.queriesStartInColliders</c> does not affect. Allocation-free.
         /// </summary>
