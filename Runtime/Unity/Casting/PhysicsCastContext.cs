@@ -226,10 +226,11 @@ namespace Touchdown
             bool oneWay = m_OneWayPlatforms && IsOneWay(collider);
             if (!(separation > k_MinSeparation))
             {
-                // Centre inside: Box2D separates a point from a polygon along the face it penetrates least, so that face's normal
-                // decides, for a one-way platform, whether the body is passing through it or has landed in it.
+                // Centre inside: Box2D separates a point from a polygon along the face it penetrates least. A one-way platform
+                // swept from inside is being passed through (the engine keeps a contact it began disabled so); at a pose (a
+                // stationary check: where a step left the body) that face's normal decides whether the body has landed in it.
                 NearestFace(collider, centre, out Vector2 face, out Vector2 onFace);
-                if (oneWay && ((!stationary && Vector2.Dot(face, direction) >= 0f) || PassesThrough(collider, face)))
+                if (oneWay && (!stationary || PassesThrough(collider, face)))
                     return false;
                 normal = face;
                 point = onFace;
