@@ -72,8 +72,9 @@ namespace Touchdown.Tests
                 y += v * Step;
                 expected++;
             }
-            Assert.That(prediction.Step, Is.EqualTo(expected));
-            Assert.That(SimulateUntilTouching(circle, platform), Is.EqualTo(prediction.Step + 1), "IsTouching one step after the predicted step");
+            // Discrete collision: the collide phase of the next step registers the first pose within the skin.
+            Assert.That(prediction.Step, Is.EqualTo(expected + 1), $"first pose within the skin after step {expected}");
+            Assert.That(SimulateUntilTouching(circle, platform), Is.EqualTo(prediction.Step), "IsTouching first after the predicted step");
         }
 
         [Test]

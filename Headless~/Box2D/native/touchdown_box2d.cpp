@@ -167,10 +167,12 @@ TD_API void* td_body_create(void* world, int32_t type, float x, float y, float a
     return AsWorld(world)->world.CreateBody(&def);
 }
 
-TD_API void td_body_destroy(void* body) { AsBody(body)->GetWorld()->DestroyBody(AsBody(body)); }
+// A null handle (a body never created or already destroyed on the managed side) is ignored, never dereferenced.
+TD_API void td_body_destroy(void* body) { if (body) AsBody(body)->GetWorld()->DestroyBody(AsBody(body)); }
 
 TD_API void td_body_get(void* body, td_body_state* out) {
     b2Body* b = AsBody(body);
+    if (!b) { *out = td_body_state{}; return; } // a null handle reads as a zero state
     b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity(), c = b->GetWorldCenter();
     *out = td_body_state{p.x, p.y, b->GetAngle(), v.x, v.y, b->GetAngularVelocity(), c.x, c.y,
                          b->GetMass(), b->GetInertia(), b->IsAwake() ? 1 : 0, static_cast<int32_t>(b->GetType())};
@@ -280,7 +282,7 @@ TD_API void* td_fixture_create(void* body, const td_fixture_def* def) {
     return AsBody(body)->CreateFixture(&fd);
 }
 
-TD_API void td_fixture_destroy(void* fixture) { AsFixture(fixture)->GetBody()->DestroyFixture(AsFixture(fixture)); }
+TD_API void td_fixture_destroy(void* fixture) { if (fixture) AsFixture(fixture)->GetBody()->DestroyFixture(AsFixture(fixture)); }
 TD_API void td_fixture_set_sensor(void* fixture, int32_t sensor) { AsFixture(fixture)->SetSensor(sensor != 0); }
 
 TD_API void td_fixture_set_filter(void* fixture, uint16_t categoryBits, uint16_t maskBits, int16_t groupIndex) {

@@ -55,6 +55,7 @@ namespace UnityTwin
             s_Warned = false;
             Physics2D.s_Gravity = new Vector2(0f, -9.81f);
             Physics2D.s_MaxTranslationSpeed = 100f;
+            Physics2D.s_BounceThreshold = 1f;
             Physics2D.s_DefaultContactOffset = 0.01f;
             Physics2D.s_QueriesStartInColliders = true;
             Physics2D.s_QueriesHitTriggers = true;
@@ -222,8 +223,9 @@ namespace UnityTwin
                 }
                 def.Center = ToLocal(def.Center);
                 def.IsSensor = collider.isTrigger;
-                def.Friction = collider.Friction;
-                def.Restitution = collider.Bounciness;
+                def.Friction = FrictionOf(collider);
+                def.Restitution = BouncinessOf(collider);
+                def.RestitutionThreshold = Physics2D.s_BounceThreshold;
                 def.UserId = collider.m_InstanceId;
                 B2Fixture fixture = host.CreateFixture(def);
                 if (fixture.IsNull)
@@ -256,7 +258,8 @@ namespace UnityTwin
             for (; t != null; t = t.m_Parent)
             {
                 Rigidbody2D body = t.gameObject.GetComponent<Rigidbody2D>();
-                if (body != null)
+                // A body being removed (its Box2D body already destroyed, the component not yet off its GameObject) hosts nothing.
+                if (body != null && body.m_Body.Handle != IntPtr.Zero)
                     return body;
             }
             return null;
@@ -304,6 +307,7 @@ namespace UnityTwin
             if (!(deltaTime > 0f))
                 return false;
             SyncTransforms();
+            ApplyMaterials();
             B2World world = World;
             world.SetGravity(new NVector2(Physics2D.gravity.x, Physics2D.gravity.y));
             bool continuous = false;

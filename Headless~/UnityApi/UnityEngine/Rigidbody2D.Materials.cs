@@ -1,8 +1,11 @@
 namespace UnityEngine
 {
     // Scripting Reference: Rigidbody2D, the members contact sequences read (same in 2022.3 and 6000.0.11).
+    // Twin: the material of every attached collider that has none of its own (applied to the fixtures before each step).
     public sealed partial class Rigidbody2D
     {
-        public PhysicsMaterial2D sharedMaterial { get => throw null; set => throw null; }
+        PhysicsMaterial2D m_SharedMaterial;
+
+        public PhysicsMaterial2D sharedMaterial { get => m_SharedMaterial; set => m_SharedMaterial = value; }
     }
 }
