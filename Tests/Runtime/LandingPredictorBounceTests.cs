@@ -17,7 +17,7 @@ namespace Touchdown.Tests
         [Test]
         public void PredictBounces_BouncyBall_MatchesPhysicsAfterEachContact()
         {
-            CreateBox("Ground", new Vector2(0f, -0.5f), new Vector2(40f, 1f));
+            BoxCollider2D ground = CreateBox("Ground", new Vector2(0f, -0.5f), new Vector2(40f, 1f));
             LandingPredictor predictor = CreateBody("Ball", new Vector2(0f, 4f), new Vector2(1.5f, 0f));
             CircleCollider2D circle = AddCircle(predictor, 0.25f);
             circle.sharedMaterial = new PhysicsMaterial2D("Bouncy") { friction = 0.3f, bounciness = 0.6f };
@@ -34,11 +34,17 @@ namespace Touchdown.Tests
             for (int k = 0; k < result.Count; k++)
             {
                 BounceContact c = contacts[k];
-                while (simulated < c.ResolvedStep)
+                // The engine registers the contact and applies its impulse in the same step, the contact's Step.
+                Assert.That(c.ResolvedStep, Is.EqualTo(c.Contact.Step), $"contact {k + 1}");
+                while (simulated < c.ResolvedStep - 1)
                 {
                     Physics2D.Simulate(Step);
                     simulated++;
                 }
+                Assert.That(circle.IsTouching(ground), Is.False, $"contact {k + 1}: not yet touching after step {simulated}");
+                Physics2D.Simulate(Step);
+                simulated++;
+                Assert.That(circle.IsTouching(ground), Is.True, $"contact {k + 1}: registered during step {c.ResolvedStep}");
                 Vector2 velocity = body.GetLinearVelocity();
                 Vector2 expected = new Vector2(c.VelocityAfter.X, c.VelocityAfter.Y);
                 float tolerance = k_RelativeVelocityTolerance * c.Contact.ImpactVelocity.Length() + k_AbsoluteVelocityTolerance;
