@@ -15,6 +15,9 @@ namespace Touchdown.Tests
         // contact point up to about the contact offset from the swept probe's (a polygon skin on the ledge).
         const float k_ContactTolerance = 0.02f;
 
+        // The predictor replays Box2D's integration in float: 1 mm over the whole flight.
+        const float k_PoseTolerance = 0.001f;
+
         [Test]
         public void PlannedSpeedJump_LaunchedInEngine_TouchesTheLedgeWherePlanned()
         {
@@ -30,11 +33,28 @@ namespace Touchdown.Tests
             Assert.That(found, Is.True, $"status {jump.Status}, miss {jump.Miss}");
             Assert.That(jump.Collider, Is.SameAs(ledge));
             Assert.That(jump.Velocity.magnitude, Is.EqualTo(10f).Within(1e-3f));
-            predictor.Body.SetLinearVelocity(jump.Velocity);
-            int touched = SimulateUntilTouching(circle, ledge);
+            Rigidbody2D body = predictor.Body;
+            body.SetLinearVelocity(jump.Velocity);
+            // Discrete collision: the step that registers the contact (IsTouching after it) collides at the pose the step
+            // before left, which is the planned landing pose; its contact point is then reported at the poses after the step.
+            Vector2 collided = body.position, after = collided;
+            int touched = -1;
+            for (int call = 1; call <= MaxSimulatedSteps && touched < 0; call++)
+            {
+                collided = body.position;
+                Physics2D.Simulate(Step);
+                after = body.position;
+                if (circle.IsTouching(ledge))
+                    touched = call;
+            }
             Assert.That(touched, Is.GreaterThan(0), "the launched body reaches the ledge");
-            Assert.That(touched, Is.EqualTo(jump.Landing.Step).Within(1), "the touch happens in the planned step (or the next call, see the contact tests)");
-            Assert.That((MeanContactPoint(circle) - target).magnitude, Is.LessThan(k_ContactTolerance));
+            Assert.That(touched, Is.EqualTo(jump.Landing.Step), "the contact is registered during the planned step");
+            Assert.That((collided - jump.Landing.BodyPosition).magnitude, Is.LessThan(k_PoseTolerance),
+                $"the pose the registering step collided at, {collided}, is the planned landing pose {jump.Landing.BodyPosition}");
+            // The ledge top is flat: the reported point follows the body along it (x), and stays on it (y).
+            Vector2 touch = MeanContactPoint(circle) - new Vector2(after.x - collided.x, 0f);
+            Assert.That((touch - target).magnitude, Is.LessThan(k_ContactTolerance),
+                $"engine contact {touch} (at the colliding pose) in call {touched}, planned {jump.Landing.Point} in step {jump.Landing.Step}, miss {jump.Miss}");
         }
 
         [Test]
