@@ -61,6 +61,7 @@ namespace UnityTwin
             Physics2D.s_AutoSyncTransforms = false;
             Physics2D.s_SimulationMode = SimulationMode2D.FixedUpdate;
             PhysicsSwitches.Reset();
+            LayerMatrix.Reset();
         }
 
         // ---- bodies -------------------------------------------------------------------------------------------------
@@ -158,10 +159,7 @@ namespace UnityTwin
                 Rebuild(collider);
         }
 
-        internal static void LayerChanged(GameObject go)
-        {
-            // Layers filter queries only (the twin's layer collision matrix lets every layer collide).
-        }
+        internal static void LayerChanged(GameObject go) => RefreshFilters(go);
 
         internal static void HierarchyChanged(Transform transform)
         {
@@ -225,6 +223,7 @@ namespace UnityTwin
                 def.Friction = collider.Friction;
                 def.Restitution = collider.Bounciness;
                 def.UserId = collider.m_InstanceId;
+                LayerMatrix.Filter(collider.gameObject.layer, out def.CategoryBits, out def.MaskBits);
                 B2Fixture fixture = host.CreateFixture(def);
                 if (fixture.IsNull)
                     continue;
@@ -314,7 +313,9 @@ namespace UnityTwin
             }
             world.SetContinuous(continuous);
             WarnAboutCompiledConstants(deltaTime);
+            FreezeBeforeStep();
             world.Step(deltaTime);
+            FreezeAfterStep();
             foreach (Rigidbody2D body in s_Bodies)
             {
                 if (body.bodyType == RigidbodyType2D.Static)
