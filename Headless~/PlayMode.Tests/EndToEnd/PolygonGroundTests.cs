@@ -9,10 +9,32 @@ namespace Touchdown.Tests.Headless
     /// polygons) landed on its flat part, and a hill whose 20° face is landed on, for every CastShape (a foot ray only on the flat:
     /// on a slope it meets the face elsewhere than the body's circle does) in Continuous and Discrete mode. The predicted Step
     /// must be the Simulate call during which the twin's Box2D sends OnCollisionEnter2D (the documented registration step) and the
-    /// point its contact, within one step's travel plus the contact offset.
+    /// point on its contact (the segment between its manifold points), within one step's travel plus the contact offset.
     /// </summary>
     public sealed class PolygonGroundTests : PhysicsWorldFixture
     {
+        // The first OnCollisionEnter2D with every contact point: a face landed on flat is touched along a segment, and the
+        // predicted point may be anywhere on it.
+        sealed class FirstContact : MonoBehaviour
+        {
+            public int CurrentStep;
+            public int Step;
+            public Collider2D Other;
+            public Vector2 Normal;
+            public readonly List<Vector2> Points = new List<Vector2>();
+
+            void OnCollisionEnter2D(Collision2D collision)
+            {
+                if (Other != null)
+                    return;
+                Step = CurrentStep;
+                Other = collision.collider;
+                Normal = collision.contactCount > 0 ? collision.GetContact(0).normal : Vector2.zero;
+                for (int i = 0; i < collision.contactCount; i++)
+                    Points.Add(collision.GetContact(i).point);
+            }
+        }
+
         static IEnumerable<TestCaseData> Cases()
         {
             foreach (CastShape shape in (CastShape[])System.Enum.GetValues(typeof(CastShape)))
@@ -39,28 +61,38 @@ namespace Touchdown.Tests.Headless
             LandingPredictor predictor = CreateBody("Body", start, velocity);
             predictor.Body.collisionDetectionMode = mode;
             AddProbe(predictor, shape);
-            ContactRecorder recorder = predictor.gameObject.AddComponent<ContactRecorder>();
+            FirstContact recorder = predictor.gameObject.AddComponent<FirstContact>();
             Sync();
 
             bool landed = predictor.TryPredictLanding(out LandingPrediction prediction);
             Assert.That(landed, Is.True, $"status {prediction.Status}");
             Assert.That(prediction.Collider, Is.SameAs(ground), "predicted collider");
 
-            for (int call = 1; call <= MaxSimulatedSteps && recorder.Entries.Count == 0; call++)
+            for (int call = 1; call <= MaxSimulatedSteps && recorder.Other == null; call++)
             {
                 recorder.CurrentStep = call;
                 Physics2D.Simulate(Step);
             }
-            Assert.That(recorder.Entries.Count, Is.GreaterThan(0), "the engine sent no OnCollisionEnter2D");
-            ContactRecorder.Entry first = recorder.Entries[0];
-            Assert.That(first.Other, Is.SameAs(ground), $"first contact with {first.Other.name}");
-            Assert.That(first.Step, Is.EqualTo(prediction.Step),
-                $"predicted step {prediction.Step} (t = {prediction.Time:F4} s); OnCollisionEnter2D during Simulate call {first.Step}");
+            Assert.That(recorder.Other, Is.Not.Null, "the engine sent no OnCollisionEnter2D");
+            Assert.That(recorder.Other, Is.SameAs(ground), $"first contact with {recorder.Other.name}");
+            Assert.That(recorder.Step, Is.EqualTo(prediction.Step),
+                $"predicted step {prediction.Step} (t = {prediction.Time:F4} s); OnCollisionEnter2D during Simulate call {recorder.Step}");
             float tolerance = prediction.ImpactVelocity.magnitude * Step + Physics2D.defaultContactOffset;
-            Assert.That((first.Point - prediction.Point).magnitude, Is.LessThanOrEqualTo(tolerance),
-                $"predicted point {prediction.Point}, engine contact {first.Point}, tolerance {tolerance:F4}");
+            float distance = DistanceToContact(prediction.Point, recorder.Points);
+            Assert.That(distance, Is.LessThanOrEqualTo(tolerance),
+                $"predicted point {prediction.Point}, engine contact points {string.Join(" ", recorder.Points)}, tolerance {tolerance:F4}");
             if (!hill)
-                Assert.That(first.Normal.y, Is.EqualTo(1f).Within(1e-4f), "the flat top of the terrain, not an inner edge of its pieces");
+                Assert.That(recorder.Normal.y, Is.EqualTo(1f).Within(1e-4f), "the flat top of the terrain, not an inner edge of its pieces");
+        }
+
+        // Distance from p to the segment between the first and last contact point (a single point when there is one).
+        static float DistanceToContact(Vector2 p, List<Vector2> points)
+        {
+            if (points.Count == 0)
+                return float.PositiveInfinity;
+            Vector2 a = points[0], ab = points[points.Count - 1] - a;
+            float t = ab.sqrMagnitude > 0f ? System.Math.Clamp(Vector2.Dot(p - a, ab) / ab.sqrMagnitude, 0f, 1f) : 0f;
+            return (p - (a + ab * t)).magnitude;
         }
 
         // Ground 0 from x = −20 to 5, a step up to 1.5 from x = 6 on, a pit down to −1 between x = −8 and −6: concave at four
@@ -81,7 +113,7 @@ namespace Touchdown.Tests.Headless
         // A hill rising at 20° from (−2, 0) to its flat top at x = 6: local points half as wide, on a transform scaled 2× in x.
         PolygonCollider2D CreateHill()
         {
-            float rise = 8f * Mathf.Tan(20f * Mathf.Deg2Rad);
+            float rise = (float)(8.0 * System.Math.Tan(20.0 * System.Math.PI / 180.0));
             PolygonCollider2D polygon = Create("Hill", Vector2.zero).AddComponent<PolygonCollider2D>();
             polygon.transform.localScale = new Vector3(2f, 1f, 1f);
             polygon.points = new[] { new Vector2(-1f, 0f), new Vector2(3f, rise), new Vector2(5f, rise), new Vector2(5f, -2f), new Vector2(-1f, -2f) };

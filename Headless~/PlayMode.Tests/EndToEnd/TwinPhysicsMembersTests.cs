@@ -90,7 +90,7 @@ namespace Touchdown.Tests.Headless
                     body.constraints = RigidbodyConstraints2D.FreezeRotation;
                 Sync();
                 Simulate(60);
-                turned[frozen] = Mathf.Abs(Mathf.DeltaAngle(30f, body.rotation));
+                turned[frozen] = (float)System.Math.Abs(System.Math.IEEERemainder(body.rotation - 30.0, 360.0));
             }
             Assert.That(turned[0], Is.GreaterThan(5f), "a free box tips over on its corner");
             Assert.That(turned[1], Is.EqualTo(0f).Within(1e-4f), "a FreezeRotation box keeps its angle");

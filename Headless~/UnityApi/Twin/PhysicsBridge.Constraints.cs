@@ -31,7 +31,7 @@ namespace UnityTwin
             {
                 Native.BodyState s = body.m_Body.State;
                 var center = new NVector2(s.Cx, s.Cy);
-                NVector2 shift = Frozen(body, before, center) - center;
+                NVector2 shift = Frozen(body, center, before) - center;
                 if (shift != NVector2.Zero)
                     body.m_Body.SetTransform(new NVector2(s.X + shift.X, s.Y + shift.Y), s.Angle);
                 body.m_Body.SetVelocity(Frozen(body, new NVector2(s.Vx, s.Vy), NVector2.Zero), s.W);

@@ -7,8 +7,8 @@ namespace UnityTwin
     /// <summary>
     /// Splits one closed path of a PolygonCollider2D into convex polygons Box2D 2.4.1 accepts (at most 8 vertices each):
     /// a convex path of up to 8 points is one polygon; any other simple path is ear-clipped into triangles, and triangles
-    /// sharing a diagonal are merged while the union stays convex and within 8 vertices (Hertel–Mehlhorn). A path that is
-    /// not simple (its edges cross) has no ear at some point: what was clipped until then is kept and false is returned.
+    /// sharing a diagonal are merged while the union stays convex and within 8 vertices (Hertel–Mehlhorn). For a path that is
+    /// not simple (two of its edges cross) false is returned, with what ear clipping made of it (it stops where no ear is left).
     /// </summary>
     internal static class PolygonDecomposition
     {
@@ -36,13 +36,14 @@ namespace UnityTwin
                 return true; // no area: nothing Box2D could build
             if (area < 0.0)
                 points.Reverse(); // counter-clockwise from here on
-            if (points.Count <= MaxVertices && IsConvex(points))
+            bool crosses = EdgesCross(points);
+            if (!crosses && points.Count <= MaxVertices && IsConvex(points))
             {
                 pieces.Add(points.ToArray());
                 return true;
             }
             var polygons = new List<List<int>>();
-            bool simple = EarClip(points, polygons);
+            bool simple = EarClip(points, polygons) && !crosses;
             Merge(points, polygons);
             foreach (List<int> polygon in polygons)
             {
@@ -67,6 +68,26 @@ namespace UnityTwin
                     return false;
             }
             return true;
+        }
+
+        // True when two edges that are not neighbours share a point (the path is not simple).
+        static bool EdgesCross(List<NVector2> points)
+        {
+            int n = points.Count;
+            for (int i = 0; i < n; i++)
+            {
+                NVector2 a = points[i], b = points[(i + 1) % n];
+                for (int j = i + 2; j < n; j++)
+                {
+                    if (i == 0 && j == n - 1)
+                        continue; // the closing edge neighbours the first
+                    NVector2 c = points[j], d = points[(j + 1) % n];
+                    double d1 = Turn(a, b, c), d2 = Turn(a, b, d), d3 = Turn(c, d, a), d4 = Turn(c, d, b);
+                    if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))
+                        return true;
+                }
+            }
+            return false;
         }
 
         static bool EarClip(List<NVector2> points, List<List<int>> triangles)
