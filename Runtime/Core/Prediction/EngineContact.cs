@@ -35,14 +35,36 @@ namespace Touchdown
         internal static float ToiSeparation(float skin) => Math.Min(skin, Math.Max(k_LinearSlop, skin - 3f * k_LinearSlop));
 
         /// <summary>
+        /// Separation of a body registered at <paramref name="pose"/> by the collide phase from the contact skin S, measured
+        /// along <paramref name="normal"/> (s ≤ 0 within the skin; a discrete body may end a step far deeper than S): one
+        /// cast from <paramref name="reach"/> out along the normal back to the pose, with the skin. Where the skin boundary
+        /// lies a fraction f along that cast, the pose is S − (1 − f)·reach from the surface, so s = −(1 − f)·reach. Exact
+        /// against a flat surface for any probe shape and any surface motion (the cast is at the pose's instant
+        /// <paramref name="time"/>); <paramref name="reach"/> must exceed the depth (a cast starting inside gives −reach).
+        /// </summary>
+        internal static float SkinSeparation<TCaster>(ref TCaster caster, Vector2 pose, Vector2 normal, float skin, float reach,
+            float time, ref int casts)
+            where TCaster : ISegmentCaster
+        {
+            if (!(reach > 0f))
+                return 0f;
+            casts++;
+            if (!caster.Cast(new SweepQuery(pose + reach * normal, pose, skin, false, time, time), out CastHit boundary))
+                return 0f; // the pose lies outside the skin along this normal (a corner): nothing to push out
+            float fraction = boundary.StartedInside ? 0f : boundary.Fraction >= 0f ? Math.Min(boundary.Fraction, 1f) : 0f;
+            return -(1f - fraction) * reach;
+        }
+
+        /// <summary>
         /// Applies the engine's rule to the exact skin hit of segment <paramref name="k"/> of the block; on success rewrites
-        /// <paramref name="hit"/> and <paramref name="hitTime"/> to the registered contact and sets <see cref="SearchBlock.Delay"/>.
+        /// <paramref name="hit"/> and <paramref name="hitTime"/> to the registered contact and sets <see cref="SearchBlock.Delay"/> and <see cref="SearchBlock.TimeOfImpact"/>.
         /// Spends at most two casts.
         /// </summary>
         internal static bool Resolve<TCaster>(ref TCaster caster, ref SearchBlock block, int k, ref CastHit hit, ref float hitTime)
             where TCaster : ISegmentCaster
         {
             block.Delay = 0;
+            block.TimeOfImpact = false;
             if (hit.StartedInside)
                 return true; // already within the skin at sample k: registered there (at the launch: StartedInside)
 
@@ -57,18 +79,21 @@ namespace Touchdown
                 if (caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact))
                 {
                     // The sweep gets within T − tolerance: the TOI phase stops the body where the separation is T, which
-                    // lies `tolerance` earlier along the approach (separation lost per unit fraction: −n·d), yet not before
-                    // the sweep came within the skin S ≥ T (a grazing approach would otherwise back off without bound).
+                    // lies `tolerance` earlier along the approach. Within the step the separation falls linearly, from S at
+                    // the skin cast's entry fraction to T − tolerance at this cast's, so that is back by tolerance/(S − T +
+                    // tolerance) of the way between them: in the surface's own frame (a moving surface included, the
+                    // casts being timed), and never before the entry, however grazing the approach.
                     // The contact point slides back with the body, along the surface.
                     Vector2 d = b - a;
                     float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
                     float entry = hit.Fraction >= 0f ? Math.Min(hit.Fraction, reached) : 0f;
-                    float approach = -Vector2.Dot(impact.Normal, d);
-                    float fraction = approach > 0f ? Math.Max(entry, reached - tolerance / approach) : reached;
+                    float span = block.Skin - target + tolerance; // 0 without a skin: then T = tolerance = 0 and the cast's hit stands
+                    float fraction = span > 0f ? reached - (reached - entry) * (tolerance / span) : reached;
                     Vector2 back = (fraction - reached) * d;
                     Vector2 point = impact.Point + back - Vector2.Dot(back, impact.Normal) * impact.Normal;
                     hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
                     hitTime = (float)(ta + fraction * block.Step);
+                    block.TimeOfImpact = true;
                     return true;
                 }
             }
