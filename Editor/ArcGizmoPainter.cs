@@ -7,7 +7,7 @@ namespace Touchdown.Editor
 {
     // Draws one predicted arc: the path as a line strip coloured by outcome (a no-landing arc in strips that fade out), a ring at
     // the launch, and at a contact a disc lying on the surface, the normal as an arrow and a faint line up to where the body is
-    // then; the label only during Repaint. Saves and restores Gizmos.color/matrix and Handles.color; allocates nothing once a
+    // then; the label only during Repaint. Through bounces (DrawBounce) each later contact gets a smaller disc and its normal. Saves and restores Gizmos.color/matrix and Handles.color; allocates nothing once a
     // label text has been shown before (LabelCache keeps up to 4096 texts).
     internal static class ArcGizmoPainter
     {
@@ -18,6 +18,7 @@ namespace Touchdown.Editor
         const float k_UnselectedAlpha = 0.45f;    // unselected predictors are drawn dimmer
         const float k_ConnectorAlpha = 0.4f;
         const float k_LabelOffset = 2.2f;         // label distance from the contact along the normal, in marker radii
+        const float k_BounceMarkerSize = 0.6f;    // a bounce's disc relative to the first contact's marker
 
         static readonly Vector3[] s_Pad = BuildPad();
         // Unit normal arrow in the marker frame (+Y = normal): the shaft and two barbs, as line pairs for DrawLineList.
@@ -30,7 +31,10 @@ namespace Touchdown.Editor
         static readonly LabelCache s_Labels = new LabelCache();
         static GUIStyle s_LabelStyle;
 
-        public static void Draw(in LandingPrediction prediction, Vector3[] arc, int count, float labelSeconds, Vector3 origin, bool selected)
+        // bridgeCutPath: a full buffer means the path was cut short before this contact (false through bounces, where the
+        // buffer holds later flights after it).
+        public static void Draw(in LandingPrediction prediction, Vector3[] arc, int count, float labelSeconds, Vector3 origin, bool selected,
+            bool bridgeCutPath = true)
         {
             ArcOutcome outcome = ArcOutcomes.From(prediction.Status, prediction.Surface);
             if (outcome == ArcOutcome.None)
@@ -53,7 +57,7 @@ namespace Touchdown.Editor
                     Handles.DrawWireDisc(arc[0], Vector3.forward, HandleUtility.GetHandleSize(arc[0]) * k_LaunchRingSize);
                 }
                 if (ArcOutcomes.HasContact(outcome))
-                    labelAt = DrawMarker(prediction, arc, count, color, labelAt.z);
+                    labelAt = DrawMarker(prediction, arc, bridgeCutPath ? count : 0, color, labelAt.z);
                 if (selected && GizmoPreferences.ShowLabel)
                     DrawLabel(prediction, labelSeconds, labelAt, color);
             }
@@ -88,20 +92,49 @@ namespace Touchdown.Editor
             Vector2 body2 = prediction.BodyPosition;
             var point = new Vector3(point2.x, point2.y, z);
             var body = new Vector3(body2.x, body2.y, z);
-            float size = HandleUtility.GetHandleSize(point) * k_MarkerSize * GizmoPreferences.MarkerScale;
 
             Gizmos.color = color.ScaleAlpha(k_ConnectorAlpha).ToUnity();
             if (count > 0 && count == arc.Length)
                 Gizmos.DrawLine(arc[count - 1], body); // the buffer cut the path short: bridge the rest
             Gizmos.DrawLine(body, point);
 
+            float size = DrawPad(point, prediction.Result.Normal, color, 1f);
+            return point + new Vector3(normal.x, normal.y, 0f) * (size * k_LabelOffset);
+        }
+
+        // A later contact of a bounce sequence: a small disc on the surface at its point and the normal, in its outcome's colour.
+        public static void DrawBounce(in LandingPrediction contact, float z, bool selected)
+        {
+            ArcOutcome outcome = ArcOutcomes.From(contact.Status, contact.Surface);
+            if (!ArcOutcomes.HasContact(outcome))
+                return;
+            DisplayColor color = GizmoPreferences.Palette.ColorFor(outcome).ScaleAlpha(selected ? 1f : k_UnselectedAlpha);
+            Color savedGizmosColor = Gizmos.color;
+            Matrix4x4 savedGizmosMatrix = Gizmos.matrix;
+            try
+            {
+                Vector2 point2 = contact.Point;
+                var point = new Vector3(point2.x, point2.y, z);
+                DrawPad(point, contact.Result.Normal, color, k_BounceMarkerSize);
+            }
+            finally
+            {
+                Gizmos.color = savedGizmosColor;
+                Gizmos.matrix = savedGizmosMatrix;
+            }
+        }
+
+        // The disc lying on the surface and the normal arrow at point, relative size scale; returns the marker radius.
+        static float DrawPad(Vector3 point, System.Numerics.Vector2 normal, DisplayColor color, float scale)
+        {
+            float size = HandleUtility.GetHandleSize(point) * k_MarkerSize * GizmoPreferences.MarkerScale * scale;
             Gizmos.color = color.ToUnity();
-            float angle = MarkerGeometry.UpAngleDegrees(prediction.Result.Normal);
+            float angle = MarkerGeometry.UpAngleDegrees(normal);
             Gizmos.matrix = Matrix4x4.TRS(point, Quaternion.Euler(0f, 0f, angle), new Vector3(size, size, size));
             Gizmos.DrawLineStrip(s_Pad, true);
             Gizmos.DrawLineList(s_Arrow);
             Gizmos.matrix = Matrix4x4.identity;
-            return point + new Vector3(normal.x, normal.y, 0f) * (size * k_LabelOffset);
+            return size;
         }
 
         static void DrawLabel(in LandingPrediction prediction, float seconds, Vector3 position, DisplayColor color)

@@ -12,12 +12,13 @@ namespace Touchdown.Editor
 
         static Vector3[] s_Arc = new Vector3[k_InitialArcPoints];
 
-        // The path holds the launch, one point per step and the contact: EffectiveSteps + 2 points.
-        public static Vector3[] For(in PredictionSettings settings)
+        // The path holds the launch, one point per step and the contact: EffectiveSteps + 2 points. Through bounces every later
+        // flight adds its start and its touch (the steps are shared out of the same limit): 2 more points per contact.
+        public static Vector3[] For(in PredictionSettings settings, int contacts = 1)
         {
             if (settings.Validate() != SettingsProblem.None)
                 return s_Arc;
-            int needed = Math.Min(settings.EffectiveSteps + 2, k_MaxArcPoints);
+            int needed = (int)Math.Min(settings.EffectiveSteps + 2L * Math.Max(1, contacts), k_MaxArcPoints);
             if (needed <= s_Arc.Length)
                 return s_Arc;
             int size = s_Arc.Length;

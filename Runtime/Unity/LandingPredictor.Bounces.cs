@@ -35,10 +35,7 @@ namespace Touchdown
         {
             arcCount = 0;
             Rigidbody2D body = Body;
-            BounceSettings bounce = BounceSettings.Default;
-            bounce.MaxContacts = maxContacts;
-            bounce.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
-            bounce.BodyMaterial = BodyMaterial(body);
+            BounceSettings bounce = BounceSettingsFor(body, maxContacts);
             PredictionSettings settings = Settings;
             var materials = new ColliderMaterials(m_Context);
             if (body == null)
@@ -49,18 +46,48 @@ namespace Touchdown
             }
 
             Span<NVector2> path = PathBuffer(arc);
-            Vector2 offset = body.worldCenterOfMass - body.position;
-            BounceResult result = PredictBodyBounces(body, settings, bounce, ref materials, contacts, path, out int count);
+            Vector2 centre = body.worldCenterOfMass;
+            Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
+            LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
+            BounceResult result = PredictBodyBounces(body, launch, centre, settings, bounce, ref materials, contacts, path, out int count);
+            arcCount = CopyArc(path, count, arc, centre - body.position);
+            return result;
+        }
+
+        /// <summary>
+        /// "Where would I bounce if I were launched from here with this velocity?": as <see cref="PredictBounces(Span{BounceContact}, int, Vector3[], out int)"/>
+        /// from a hypothetical launch of the Rigidbody2D (its gravity scale, damping and materials). What <see cref="ArcSource.AimedLaunch"/>
+        /// and the Edit-mode gizmo draw through bounces. Changes neither <see cref="LastPrediction"/> nor the events; allocates nothing and never throws.
+        /// </summary>
+        /// <param name="launchPosition">Where the body's position (<c>Rigidbody2D.position</c>) starts (world units).</param>
+        /// <param name="launchVelocity">Launch velocity (world units per second); non-finite gives <see cref="BounceStatus.InvalidLaunch"/>.</param>
+        /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
+        /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>].</param>
+        /// <param name="arc">Caller-owned buffer for the path; may be null.</param>
+        /// <param name="arcCount">Points written.</param>
+        /// <returns>Why the sequence stopped and how many contacts were written; without a Rigidbody2D, <see cref="BounceStatus.InvalidLaunch"/>.</returns>
+        public BounceResult PredictBounces(Vector2 launchPosition, Vector2 launchVelocity, Span<BounceContact> contacts, int maxContacts,
+            Vector3[] arc, out int arcCount)
+        {
+            Rigidbody2D body = Body;
+            if (body == null)
+                return PredictBounces(contacts, maxContacts, arc, out arcCount); // the invalid launch, as without a body
+            arcCount = 0;
+            BounceSettings bounce = BounceSettingsFor(body, maxContacts);
+            var materials = new ColliderMaterials(m_Context);
+            Vector2 centre = body.worldCenterOfMass;
+            Vector2 offset = centre - body.position;
+            LaunchState launch = LaunchFor(body, launchPosition + offset, launchVelocity, false);
+            Span<NVector2> path = PathBuffer(arc);
+            BounceResult result = PredictBodyBounces(body, launch, centre, Settings, bounce, ref materials, contacts, path, out int count);
             arcCount = CopyArc(path, count, arc, offset);
             return result;
         }
 
-        BounceResult PredictBodyBounces(Rigidbody2D body, in PredictionSettings settings, in BounceSettings bounce,
-            ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
+        // centre: where the body's centre of mass is now (its attached colliders are gathered there).
+        BounceResult PredictBodyBounces(Rigidbody2D body, in LaunchState launch, Vector2 centre, in PredictionSettings settings,
+            in BounceSettings bounce, ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
         {
-            Vector2 centre = body.worldCenterOfMass;
-            Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
-            LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
             m_Context.Begin(PhysicsScene(), m_GroundLayers, m_IncludeTriggers, m_OneWayPlatforms, body, transform, gameObject.layer);
             if (m_CastShape == CastShape.AttachedColliders)
             {
@@ -77,6 +104,29 @@ namespace Touchdown
         /// <param name="contact">A contact written by the latest <see cref="PredictBounces(Span{BounceContact}, int)"/>.</param>
         /// <returns>The Collider2D, or null.</returns>
         public Collider2D GetContactCollider(in BounceContact contact) => m_Context.FindCollider(contact.Contact.SurfaceId);
+
+        /// <summary>
+        /// A contact of the latest <see cref="PredictBounces(Span{BounceContact}, int)"/> as a landing prediction: its point, normal,
+        /// time and surface, the collider touched (<see cref="GetContactCollider"/>) and the Rigidbody2D's centre-of-mass offset now.
+        /// What the gizmo and <see cref="LandingArcRenderer"/> mark each contact with.
+        /// </summary>
+        /// <param name="contact">A contact written by the latest <see cref="PredictBounces(Span{BounceContact}, int)"/>.</param>
+        /// <returns>The prediction of that touch.</returns>
+        public LandingPrediction GetContactPrediction(in BounceContact contact)
+        {
+            Rigidbody2D body = Body;
+            Vector2 offset = body != null ? body.worldCenterOfMass - body.position : Vector2.zero;
+            return new LandingPrediction(contact.Contact, GetContactCollider(contact), offset);
+        }
+
+        BounceSettings BounceSettingsFor(Rigidbody2D body, int maxContacts)
+        {
+            BounceSettings bounce = BounceSettings.Default;
+            bounce.MaxContacts = maxContacts;
+            bounce.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
+            bounce.BodyMaterial = BodyMaterial(body);
+            return bounce;
+        }
 
         // The body's own material as Unity's physics uses it: its (first) collider's, else the Rigidbody2D's.
         SurfaceMaterial BodyMaterial(Rigidbody2D body)

@@ -61,5 +61,8 @@ namespace Touchdown
 
         /// <summary>The launch velocity (world units per second) the Editor gizmo previews while the body is not moving; nothing at runtime reads it.</summary>
         public Vector2 PreviewLaunchVelocity { get => m_PreviewLaunchVelocity; set => m_PreviewLaunchVelocity = value; }
+
+        /// <summary>Bounces the Editor gizmo draws past the first contact, [0, <see cref="MaxDrawnBounces"/>]; 0 = first contact only. Nothing at runtime reads it.</summary>
+        public int PreviewBounces { get => m_PreviewBounces; set { m_PreviewBounces = value; ClampSerializedValues(); } }
     }
 }

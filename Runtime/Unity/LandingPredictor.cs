@@ -28,6 +28,9 @@ namespace Touchdown
         /// <summary>Extra seconds past <see cref="ImminentLeadTime"/> a prediction must reach to re-arm <see cref="LandingImminent"/> in mid-air.</summary>
         public const float ImminentRearmMargin = 0.1f;
 
+        /// <summary>Most bounces past the first contact that the gizmo (<see cref="PreviewBounces"/>) and <see cref="LandingArcRenderer.Bounces"/> draw.</summary>
+        public const int MaxDrawnBounces = 64;
+
         [Header("Motion")]
         [SerializeField, Tooltip("Fixed Step replays Unity's physics step by step (follows a Rigidbody2D to float rounding). Analytic samples the closed-form parabola and refines the hit; Paper is the unrefined original method.")]
         MotionModel m_MotionModel = MotionModel.FixedStep;
@@ -99,6 +102,10 @@ namespace Touchdown
         [SerializeField, Tooltip("Editor preview only: launch velocity (world units per second) the gizmo previews in Edit Mode, when the body is not moving. Never used at runtime.")]
         Vector2 m_PreviewLaunchVelocity = new Vector2(4f, 6f);
 
+        [SerializeField, Tooltip("Editor gizmo only: bounces the Scene-view arc follows past the first contact, with the body's and the surfaces' Physics Material 2D, each contact marked with its normal. 0 = first contact only. Never used at runtime.")]
+        [Range(0, MaxDrawnBounces)]
+        int m_PreviewBounces;
+
         // Editor preview of a jump plan (serialized in every build for the same layout reason; only the Editor gizmo reads them).
         [Header("Jump preview (Editor only)")]
         [SerializeField, Tooltip("Editor preview only: while selected, the gizmo plans a jump to Preview Jump Target and draws it (the target handle is draggable in Edit Mode). Never used at runtime.")]
@@ -150,6 +157,7 @@ namespace Touchdown
             m_UpdateMode = PredictionUpdateMode.EveryFixedUpdate;
             m_ImminentLeadTime = 0.15f;
             m_PreviewLaunchVelocity = new Vector2(4f, 6f);
+            m_PreviewBounces = 0;
             m_PreviewJump = false;
             m_PreviewJumpTarget = k_DefaultPreviewJumpTarget;
             m_PreviewJumpFixed = JumpConstraint.Quantity.None;
@@ -173,6 +181,7 @@ namespace Touchdown
             m_ProbeSize = new Vector2(Clamp(m_ProbeSize.x, 0f, k_MaxProbeExtent, 1f), Clamp(m_ProbeSize.y, 0f, k_MaxProbeExtent, 2f));
             m_MaxGroundAngle = Clamp(m_MaxGroundAngle, 0f, PredictionLimits.MaxGroundAngle, defaults.MaxGroundAngle);
             m_ImminentLeadTime = Clamp(m_ImminentLeadTime, 0f, PredictionLimits.MaxPredictionTime, 0.15f);
+            m_PreviewBounces = Math.Max(0, Math.Min(MaxDrawnBounces, m_PreviewBounces));
             m_PreviewJumpValue = Clamp(m_PreviewJumpValue, 0f, PredictionLimits.MaxSpeed, k_DefaultPreviewJumpValue);
         }
 

@@ -57,6 +57,67 @@ namespace Touchdown.Display
         }
 
         /// <summary>
+        /// As <see cref="Resample{T}"/>, but the points at <paramref name="keep"/> (a path's contacts) survive the thinning: the path is
+        /// cut at them and each piece gets a share of the remaining display slots in proportion to its points, thinned evenly within
+        /// the piece. Indices that are negative, not increasing or not strictly inside the path are skipped; when the destination
+        /// cannot hold every kept point and both ends, this is <see cref="Resample{T}"/>. The spans must not overlap.
+        /// </summary>
+        /// <typeparam name="T">The point type.</typeparam>
+        /// <param name="source">The full path, launch first.</param>
+        /// <param name="keep">Source indices to keep, increasing (for example each contact's path index).</param>
+        /// <param name="destination">The display buffer.</param>
+        /// <returns>Points written.</returns>
+        public static int ResampleKeeping<T>(ReadOnlySpan<T> source, ReadOnlySpan<int> keep, Span<T> destination) where T : struct
+        {
+            int n = source.Length;
+            int m = Math.Min(n, destination.Length);
+            if (m == n)
+            {
+                source.CopyTo(destination);
+                return n;
+            }
+            int anchors = 0;
+            for (int i = 0, last = 0; i < keep.Length; i++)
+            {
+                if (keep[i] > last && keep[i] < n - 1)
+                {
+                    anchors++;
+                    last = keep[i];
+                }
+            }
+            if (m < anchors + 2)
+                return Resample(source, destination);
+            // Slots for points between anchors, shared out by cumulative rounding so the shares add up exactly: extra < interior
+            // because m < n, hence every piece gets at most as many slots as it has inner points.
+            int extra = m - anchors - 2;
+            int interior = n - anchors - 2;
+            int written = 0, from = 0, seen = 0, given = 0, next = 0;
+            destination[written++] = source[0];
+            while (from < n - 1)
+            {
+                int to = n - 1;
+                for (; next < keep.Length; next++)
+                {
+                    if (keep[next] > from && keep[next] < n - 1)
+                    {
+                        to = keep[next++];
+                        break;
+                    }
+                }
+                int inside = to - from - 1;
+                seen += inside;
+                int upTo = (int)((long)extra * seen / interior);
+                int slots = upTo - given;
+                given = upTo;
+                for (int i = 1; i <= slots; i++)
+                    destination[written++] = source[from + SourceIndex(i, inside + 2, slots + 2)];
+                destination[written++] = source[to];
+                from = to;
+            }
+            return written;
+        }
+
+        /// <summary>
         /// The points of strip <paramref name="chunk"/> when a polyline of <paramref name="pointCount"/> points is cut into
         /// <paramref name="chunkCount"/> strips of (almost) equal segment counts. Neighbouring strips share their end point, so
         /// drawn one after another they form the whole line without gaps. A strip that gets no segment has length 0 (nothing to draw).

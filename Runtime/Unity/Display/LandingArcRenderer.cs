@@ -7,7 +7,9 @@ namespace Touchdown
     /// <summary>
     /// Shows a <see cref="LandingPredictor"/>'s predicted arc in the game itself: feeds the path into this GameObject's
     /// LineRenderer (thinned evenly to <see cref="MaxLinePoints"/>, keeping the launch and the contact) and moves an optional
-    /// landing marker to the contact point, its up axis along the surface normal. Refreshes every LateUpdate (after your Update
+    /// landing marker to the contact point, its up axis along the surface normal. With <see cref="Bounces"/> above 0 the line
+    /// follows the body through up to that many bounces after the first contact (<see cref="LandingPredictor.PredictBounces(Vector2, Vector2, Span{BounceContact}, int, Vector3[], out int)"/>,
+    /// keeping every contact when thinning) and the marker goes to the last contact. Refreshes every LateUpdate (after your Update
     /// sets <see cref="LaunchVelocity"/>) with hypothetical-launch predictions, so it never raises the predictor's events nor
     /// replaces its <see cref="LandingPredictor.LastPrediction"/>. Allocates only when a buffer size changes; never throws.
     /// </summary>
@@ -49,10 +51,18 @@ namespace Touchdown
         [Min(MinPoints)]
         int m_MaxLinePoints = 64;
 
+        [SerializeField, Tooltip("Bounces followed past the first contact, with the body's and the surfaces' Physics Material 2D; the marker goes to the last contact. 0 = stop at the first contact.")]
+        [Range(0, LandingPredictor.MaxDrawnBounces)]
+        int m_Bounces;
+
         LineRenderer m_Line;
         Vector3[] m_Path;
         Vector3[] m_Points;
+        BounceContact[] m_Contacts;
+        int[] m_ContactIndices;
         LandingPrediction m_Prediction;
+        LandingPrediction m_LastContact;
+        BounceResult m_BounceResult;
 
         /// <summary>The predictor whose arc is shown; null shows nothing.</summary>
         public LandingPredictor Predictor { get => m_Predictor; set => m_Predictor = value; }
@@ -78,7 +88,20 @@ namespace Touchdown
         /// <summary>Most LineRenderer vertices, [<see cref="MinPoints"/>, <see cref="MaxPoints"/>]; setting a new size reallocates once.</summary>
         public int MaxLinePoints { get => m_MaxLinePoints; set { m_MaxLinePoints = ClampPoints(value); EnsureBuffers(); } }
 
-        /// <summary>The prediction behind what is shown now (<c>default</c>, status None, before the first refresh or without a source).</summary>
+        /// <summary>
+        /// Bounces the line follows past the first contact, [0, <see cref="LandingPredictor.MaxDrawnBounces"/>]; 0 (the default) stops
+        /// at the first contact. Setting a new value reallocates the contact buffers once.
+        /// </summary>
+        public int Bounces { get => m_Bounces; set { m_Bounces = ClampBounces(value); EnsureBuffers(); } }
+
+        /// <summary>The contact sequence behind what is shown now with <see cref="Bounces"/> above 0 (<c>default</c>, status None, otherwise).</summary>
+        public BounceResult BounceResult => m_BounceResult;
+
+        /// <summary>The contacts of <see cref="BounceResult"/>, first to last; empty with <see cref="Bounces"/> 0. Valid until the next refresh.</summary>
+        public ReadOnlySpan<BounceContact> Contacts =>
+            m_Contacts == null ? ReadOnlySpan<BounceContact>.Empty : new ReadOnlySpan<BounceContact>(m_Contacts, 0, Math.Min(m_BounceResult.Count, m_Contacts.Length));
+
+        /// <summary>The prediction behind what is shown now, its first contact through bounces (<c>default</c>, status None, before the first refresh or without a source).</summary>
         public LandingPrediction Prediction => m_Prediction;
 
         void Reset()
@@ -92,6 +115,7 @@ namespace Touchdown
         {
             m_MaxPathPoints = ClampPoints(m_MaxPathPoints);
             m_MaxLinePoints = ClampPoints(m_MaxLinePoints);
+            m_Bounces = ClampBounces(m_Bounces);
         }
 
         void Awake() => EnsureBuffers();
@@ -101,6 +125,7 @@ namespace Touchdown
         void OnDisable()
         {
             m_Prediction = default;
+            m_BounceResult = default;
             if (m_Line != null)
                 m_Line.positionCount = 0;
             ShowMarker(false);
@@ -110,7 +135,7 @@ namespace Touchdown
         /// Predicts now and updates the line and the marker (LateUpdate calls it; call it yourself after changing the aim
         /// mid-frame). Shows nothing without a predictor or, for <see cref="ArcSource.CurrentMotion"/>, without a moving body.
         /// </summary>
-        /// <returns>True when a landing was found (the marker is then at <see cref="LandingPrediction.Point"/>).</returns>
+        /// <returns>True when a landing was found (the marker is then at <see cref="LandingPrediction.Point"/>, of the last contact through bounces).</returns>
         public bool Refresh()
         {
             EnsureBuffers();
@@ -119,6 +144,7 @@ namespace Touchdown
             if (!Predict(out int count))
             {
                 m_Prediction = default;
+                m_BounceResult = default;
                 m_Line.positionCount = 0;
                 ShowMarker(false);
                 return false;
@@ -126,7 +152,7 @@ namespace Touchdown
             ArcOutcome outcome = ArcOutcomes.From(m_Prediction.Status, m_Prediction.Surface);
             bool contact = ArcOutcomes.HasContact(outcome);
             bool showLine = count >= MinPoints && (contact || (outcome == ArcOutcome.NoLanding && !m_HideWhenNoLanding));
-            int shown = showLine ? ArcPolyline.Resample<Vector3>(new ReadOnlySpan<Vector3>(m_Path, 0, count), m_Points) : 0;
+            int shown = showLine ? Thin(count) : 0;
             if (shown > 0 && !m_Line.useWorldSpace)
             {
                 for (int i = 0; i < shown; i++)
@@ -159,8 +185,33 @@ namespace Touchdown
                 position = body.position;
                 velocity = body.GetLinearVelocity();
             }
+            m_BounceResult = default;
+            if (m_Bounces > 0)
+            {
+                m_BounceResult = predictor.PredictBounces(position, velocity, m_Contacts, m_Bounces + 1, m_Path, out count);
+                if (m_BounceResult.Count > 0)
+                {
+                    m_Prediction = predictor.GetContactPrediction(m_Contacts[0]);
+                    m_LastContact = predictor.GetContactPrediction(m_Contacts[m_BounceResult.Count - 1]);
+                    return true;
+                }
+            }
+            // No bounces asked for, or no contact at all: the first-contact prediction says why (and draws the same flight).
             predictor.TryPredictLanding(position, velocity, out m_Prediction, m_Path, out count);
+            m_LastContact = m_Prediction;
             return true;
+        }
+
+        // The path thinned to the line budget; through bounces every contact's point is kept.
+        int Thin(int count)
+        {
+            var path = new ReadOnlySpan<Vector3>(m_Path, 0, count);
+            int contacts = Math.Min(m_BounceResult.Count, m_Contacts.Length);
+            if (contacts == 0)
+                return ArcPolyline.Resample(path, m_Points);
+            for (int i = 0; i < contacts; i++)
+                m_ContactIndices[i] = m_Contacts[i].PathIndex;
+            return ArcPolyline.ResampleKeeping(path, new ReadOnlySpan<int>(m_ContactIndices, 0, contacts), m_Points);
         }
 
         void PlaceMarker(bool contact)
@@ -170,10 +221,10 @@ namespace Touchdown
                 return;
             if (contact)
             {
-                Vector2 point = m_Prediction.Point;
+                Vector2 point = m_LastContact.Point;
                 var position = new Vector3(point.x, point.y, marker.position.z);
                 if (m_AlignMarkerToNormal)
-                    marker.SetPositionAndRotation(position, Quaternion.Euler(0f, 0f, MarkerGeometry.UpAngleDegrees(m_Prediction.Result.Normal)));
+                    marker.SetPositionAndRotation(position, Quaternion.Euler(0f, 0f, MarkerGeometry.UpAngleDegrees(m_LastContact.Result.Normal)));
                 else
                     marker.position = position;
             }
@@ -198,8 +249,16 @@ namespace Touchdown
                 m_Path = new Vector3[path];
             if (m_Points == null || m_Points.Length != line)
                 m_Points = new Vector3[line];
+            int contacts = ClampBounces(m_Bounces) + 1;
+            if (m_Contacts == null || m_Contacts.Length != contacts)
+            {
+                m_Contacts = new BounceContact[contacts];
+                m_ContactIndices = new int[contacts];
+            }
         }
 
         static int ClampPoints(int points) => Math.Max(MinPoints, Math.Min(MaxPoints, points));
+
+        static int ClampBounces(int bounces) => Math.Max(0, Math.Min(LandingPredictor.MaxDrawnBounces, bounces));
     }
 }
