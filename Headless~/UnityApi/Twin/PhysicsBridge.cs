@@ -224,6 +224,7 @@ namespace UnityTwin
                 def.IsSensor = collider.isTrigger;
                 def.Friction = collider.Friction;
                 def.Restitution = collider.Bounciness;
+                def.RestitutionThreshold = Physics2D.s_BounceThreshold;
                 def.UserId = collider.m_InstanceId;
                 B2Fixture fixture = host.CreateFixture(def);
                 if (fixture.IsNull)

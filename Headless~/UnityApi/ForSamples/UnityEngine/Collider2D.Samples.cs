@@ -8,8 +8,11 @@ namespace UnityEngine
 
         public PhysicsMaterial2D sharedMaterial { get => m_SharedMaterial; set { m_SharedMaterial = value; Rebuild(); } }
 
-        internal float Friction => m_SharedMaterial != null ? m_SharedMaterial.friction : 0.4f;
+        // Without its own material a collider uses its Rigidbody2D's (Rigidbody2D.sharedMaterial), else the defaults.
+        PhysicsMaterial2D EffectiveMaterial => m_SharedMaterial != null ? m_SharedMaterial : m_Attached != null ? m_Attached.sharedMaterial : null;
 
-        internal float Bounciness => m_SharedMaterial != null ? m_SharedMaterial.bounciness : 0f;
+        internal float Friction => EffectiveMaterial != null ? EffectiveMaterial.friction : 0.4f;
+
+        internal float Bounciness => EffectiveMaterial != null ? EffectiveMaterial.bounciness : 0f;
     }
 }
