@@ -107,5 +107,57 @@ namespace Touchdown.Tests.Display
                 }
             }
         }
+
+        [Test]
+        public void ResampleKeeping_ManySizes_KeepsEndsAndEveryContactInOrder()
+        {
+            int[][] keeps = { new[] { 5 }, new[] { 3, 17 }, new[] { 1, 2, 30, 31 }, new[] { 10, 20, 30 } };
+            for (int n = 2; n <= 40; n++)
+            {
+                var source = new int[n];
+                for (int i = 0; i < n; i++)
+                    source[i] = i;
+                foreach (int[] keep in keeps)
+                {
+                    int inside = 0;
+                    foreach (int k in keep)
+                        inside += k > 0 && k < n - 1 ? 1 : 0;
+                    for (int m = inside + 2; m <= n + 3; m++)
+                    {
+                        var destination = new int[m];
+                        int written = ArcPolyline.ResampleKeeping<int>(source, keep, destination);
+                        string at = $"n={n} m={m} keep=[{string.Join(",", keep)}]";
+                        Assert.That(written, Is.EqualTo(Math.Min(n, m)), at);
+                        Assert.That(destination[0], Is.EqualTo(0), at);
+                        Assert.That(destination[written - 1], Is.EqualTo(n - 1), at);
+                        for (int i = 1; i < written; i++)
+                            Assert.That(destination[i], Is.GreaterThan(destination[i - 1]), $"{at}: increasing at {i}");
+                        foreach (int k in keep)
+                        {
+                            if (k > 0 && k < n - 1)
+                                Assert.That(Array.IndexOf(destination, k, 0, written), Is.GreaterThanOrEqualTo(0), $"{at}: contact {k} kept");
+                        }
+                    }
+                }
+            }
+        }
+
+        [Test]
+        public void ResampleKeeping_InvalidOrTooManyKeeps_FallsBackToEvenThinning()
+        {
+            var source = new int[50];
+            for (int i = 0; i < source.Length; i++)
+                source[i] = i;
+            var kept = new int[6];
+            var even = new int[6];
+            // -1 (no path index), a repeat and indices at the ends are skipped: what is left, 20 and 30, is kept.
+            Assert.That(ArcPolyline.ResampleKeeping<int>(source, new[] { -1, 0, 20, 20, 30, 49 }, kept), Is.EqualTo(6));
+            Assert.That(Array.IndexOf(kept, 20), Is.GreaterThan(0));
+            Assert.That(Array.IndexOf(kept, 30), Is.GreaterThan(0));
+            // Five inner contacts and both ends need seven slots; six get the even thinning.
+            ArcPolyline.ResampleKeeping<int>(source, new[] { 5, 6, 7, 8, 9 }, kept);
+            ArcPolyline.Resample<int>(source, even);
+            Assert.That(kept, Is.EqualTo(even));
+        }
     }
 }
