@@ -222,6 +222,7 @@ namespace UnityTwin
                 def.IsSensor = collider.isTrigger;
                 def.Friction = collider.Friction;
                 def.Restitution = collider.Bounciness;
+                def.RestitutionThreshold = Physics2D.s_BounceThreshold;
                 def.UserId = collider.m_InstanceId;
                 LayerMatrix.Filter(collider.gameObject.layer, out def.CategoryBits, out def.MaskBits);
                 B2Fixture fixture = host.CreateFixture(def);
