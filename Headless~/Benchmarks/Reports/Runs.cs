@@ -48,18 +48,19 @@ namespace Touchdown.Benchmarks
             return hits;
         }
 
-        /// <summary>The engine's (Box2D recurrence, 50 Hz) first contact for every launch.</summary>
+        /// <summary>The engine's (Box2D recurrence, 50 Hz) registered contact for every launch (<see cref="EngineTruth"/>).</summary>
         /// <param name="work">Scene and launches.</param>
-        /// <param name="withSkin">True to use the default contact skin (what the fixed-step model predicts); false for the path's geometric touch.</param>
+        /// <param name="withSkin">True for the engine's rule with the default contact skin and detection mode (what the fixed-step model predicts); false for the path's geometric touch.</param>
         /// <returns>One truth per launch.</returns>
         public static TruthHit[] Engine(Workload work, bool withSkin)
         {
             PredictionSettings s = Contenders.Settings(Contender.FixedStep);
             double skin = withSkin ? s.ContactOffset : 0.0;
+            bool continuous = s.CollisionDetection == CollisionDetection.Continuous;
             int steps = (int)Math.Ceiling(MaxFlight / s.FixedDeltaTime);
             var hits = new TruthHit[work.Launches.Length];
             for (int i = 0; i < hits.Length; i++)
-                hits[i] = EngineTruth.Land(work.Scene.Truth, work.Launches[i], s.FixedDeltaTime, skin, s.MaxTranslationSpeed, steps);
+                hits[i] = EngineTruth.Land(work.Scene.Truth, work.Launches[i], s.FixedDeltaTime, skin, continuous, s.MaxTranslationSpeed, steps);
             return hits;
         }
     }

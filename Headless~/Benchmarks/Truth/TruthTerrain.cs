@@ -122,6 +122,34 @@ namespace Touchdown.Benchmarks
             return surfaceId != 0;
         }
 
+        /// <summary>
+        /// True when the point <paramref name="p"/> lies within <paramref name="radius"/> of a segment (distance to its
+        /// closest point, ends included); <paramref name="surfaceId"/> is the nearest such segment's.
+        /// </summary>
+        /// <param name="p">The point.</param>
+        /// <param name="radius">Reach (world units, ≥ 0).</param>
+        /// <param name="surfaceId">Surface id of the nearest segment within reach; 0 for none.</param>
+        /// <returns>True when some segment is within reach.</returns>
+        public bool WithinReach(Vector2d p, double radius, out int surfaceId)
+        {
+            double best = radius;
+            surfaceId = 0;
+            for (int k = First(p.X - radius); k < m_Segments.Length && m_Segments[k].MinX <= p.X + radius; k++)
+            {
+                Segment seg = m_Segments[k];
+                double ex = seg.Bx - seg.Ax, ey = seg.By - seg.Ay;
+                double u = Math.Clamp(((p.X - seg.Ax) * ex + (p.Y - seg.Ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+                double qx = p.X - (seg.Ax + u * ex), qy = p.Y - (seg.Ay + u * ey);
+                double distance = Math.Sqrt(qx * qx + qy * qy);
+                if (distance <= best)
+                {
+                    best = distance;
+                    surfaceId = seg.Id;
+                }
+            }
+            return surfaceId != 0;
+        }
+
         static double CapsuleEntry(double px, double py, double dx, double dy, in Segment seg, double r)
         {
             double best = double.PositiveInfinity;
