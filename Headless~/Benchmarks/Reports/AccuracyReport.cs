@@ -5,7 +5,7 @@ namespace Touchdown.Benchmarks
 {
     /// <summary>
     /// The <c>accuracy</c> mode: landing error of every contender against independent ground truth, the closed-form models
-    /// against the engine, and the fixed-step model against the ghost loop. Deterministic (fixed seeds, no timing).
+    /// against the engine, and the fixed-step model against the ghost loop (the same registration rule, every step cast). Deterministic (fixed seeds, no timing).
     /// </summary>
     public static class AccuracyReport
     {
@@ -36,7 +36,7 @@ namespace Touchdown.Benchmarks
                 {
                     Outcome[] outcomes = Runs.Predict(c, work, out _);
                     bool closed = Contenders.IsClosedForm(c);
-                    AddTruthRow(truthTable, kind, c, closed ? "parabola" : "Box2D + skin", outcomes, closed ? parabola : engine, !closed);
+                    AddTruthRow(truthTable, kind, c, closed ? "parabola" : "Box2D rule, double", outcomes, closed ? parabola : engine, !closed);
                     if (closed)
                         AddEngineRow(engineTable, kind, c, outcomes, bare);
                     if (c == Contender.FixedStep)
@@ -49,8 +49,10 @@ namespace Touchdown.Benchmarks
 
             writer.WriteLine("### Landing error against ground truth");
             writer.WriteLine();
-            writer.WriteLine("Paper and analytic: closed-form parabola–segment intersection in double. Fixed-step and ghost loop:");
-            writer.WriteLine("Box2D's recurrence iterated in double at 50 Hz, each step swept with the 0.01 contact skin.");
+            writer.WriteLine("Paper and analytic: closed-form parabola–segment intersection in double. Fixed-step and ghost loop (\"Box2D rule, double\"):");
+            writer.WriteLine("Box2D's recurrence iterated in double at 50 Hz and the engine's registration rule decided exactly in double on each step");
+            writer.WriteLine("(continuous: a step whose sweep gets within T − 0.25·slop, T = 0.005, registers in that step where the separation is T;");
+            writer.WriteLine("otherwise a step ending within the 0.01 skin registers in the next step at that pose).");
             writer.WriteLine("Errors use launches where both the contender and the truth land; \"Landing missed\" counts the rest.");
             writer.WriteLine("A tie is a step mismatch at the same instant (within 1 µs): the contact falls on a step boundary.");
             writer.WriteLine();
@@ -63,7 +65,7 @@ namespace Touchdown.Benchmarks
             engineTable.Write(writer);
             writer.WriteLine("### Fixed-step model against the ghost loop");
             writer.WriteLine();
-            writer.WriteLine("Same launches; required: identical step everywhere and every point within 0.1 mm.");
+            writer.WriteLine("Same launches, same rule (the ghost loop casts every step exactly); required: identical step everywhere and every point within 0.1 mm.");
             writer.WriteLine();
             ghostTable.Write(writer);
         }
