@@ -25,7 +25,7 @@ namespace Touchdown.Benchmarks
                 Truth.Add(points[i], points[i + 1], id);
         }
 
-        /// <summary>Adds a solid axis-aligned box; the truth gets its four sides.</summary>
+        /// <summary>Adds a solid axis-aligned box; the truth gets its four sides and its interior.</summary>
         /// <param name="center">Centre (world units).</param>
         /// <param name="size">Full width and height (world units).</param>
         public void AddBox(Vector2 center, Vector2 size)
@@ -40,6 +40,7 @@ namespace Touchdown.Benchmarks
             Truth.Add(b, c, id);
             Truth.Add(c, d, id);
             Truth.Add(d, a, id);
+            Truth.AddSolidBox(a, c, id);
         }
 
         /// <summary>Builds both indexes, so no measurement pays for it.</summary>

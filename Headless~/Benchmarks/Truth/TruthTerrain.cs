@@ -17,7 +17,14 @@ namespace Touchdown.Benchmarks
             public int Id;
         }
 
+        struct Solid
+        {
+            public double MinX, MinY, MaxX, MaxY;
+            public int Id;
+        }
+
         readonly List<Segment> m_Adding = new List<Segment>();
+        readonly List<Solid> m_Solids = new List<Solid>();
         Segment[] m_Segments = Array.Empty<Segment>();
         double m_MaxWidth;
 
@@ -27,6 +34,16 @@ namespace Touchdown.Benchmarks
         /// <param name="surfaceId">The reference world's id of the shape.</param>
         public void Add(Vector2 a, Vector2 b, int surfaceId) =>
             m_Adding.Add(new Segment { Ax = a.X, Ay = a.Y, Bx = b.X, By = b.Y, MinX = Math.Min(a.X, b.X), Id = surfaceId });
+
+        /// <summary>
+        /// Marks the axis-aligned box <paramref name="min"/>–<paramref name="max"/> as solid (its sides are added with
+        /// <see cref="Add"/> as well): a pose inside it is within reach of the shape (<see cref="WithinReach"/>).
+        /// </summary>
+        /// <param name="min">Lower-left corner (world units).</param>
+        /// <param name="max">Upper-right corner (world units).</param>
+        /// <param name="surfaceId">The reference world's id of the shape.</param>
+        public void AddSolidBox(Vector2 min, Vector2 max, int surfaceId) =>
+            m_Solids.Add(new Solid { MinX = min.X, MinY = min.Y, MaxX = max.X, MaxY = max.Y, Id = surfaceId });
 
         /// <summary>Sorts the segments for the x-range search.</summary>
         public void Seal()
@@ -123,8 +140,9 @@ namespace Touchdown.Benchmarks
         }
 
         /// <summary>
-        /// True when the point <paramref name="p"/> lies within <paramref name="radius"/> of a segment (distance to its
-        /// closest point, ends included); <paramref name="surfaceId"/> is the nearest such segment's.
+        /// True when the point <paramref name="p"/> lies inside a solid box or within <paramref name="radius"/> of a segment
+        /// (distance to its closest point, ends included); <paramref name="surfaceId"/> is that box's, or the nearest such
+        /// segment's.
         /// </summary>
         /// <param name="p">The point.</param>
         /// <param name="radius">Reach (world units, ≥ 0).</param>
@@ -132,6 +150,14 @@ namespace Touchdown.Benchmarks
         /// <returns>True when some segment is within reach.</returns>
         public bool WithinReach(Vector2d p, double radius, out int surfaceId)
         {
+            foreach (Solid box in m_Solids)
+            {
+                if (p.X >= box.MinX && p.X <= box.MaxX && p.Y >= box.MinY && p.Y <= box.MaxY)
+                {
+                    surfaceId = box.Id;
+                    return true;
+                }
+            }
             double best = radius;
             surfaceId = 0;
             for (int k = First(p.X - radius); k < m_Segments.Length && m_Segments[k].MinX <= p.X + radius; k++)
