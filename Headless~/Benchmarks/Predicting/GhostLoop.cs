@@ -7,8 +7,8 @@ namespace Touchdown.Benchmarks
     /// The "ghost simulation" reference: what a hidden physics-scene copy of the body does at best. Step Box2D's recurrence
     /// once (<see cref="FixedStepIntegrator"/>), sweep the probe exactly along that step with the contact skin S, and apply
     /// the engine's registration rule (<c>Documentation~/how-it-works.md</c>, "When the engine registers the contact") to
-    /// the first step that comes within S; repeat until a contact registers. No block casting: one cast per simulated step,
-    /// plus at most two to decide the step that comes within S. Written on its own, not through the solver's code, so the
+    /// each step that comes within S; repeat until a contact registers. No block casting: one cast per simulated step,
+    /// plus at most two for each step that comes within S. Written on its own, not through the solver's code, so the
     /// accuracy mode compares the block search against casting every step under the same rule.
     /// </summary>
     public static class GhostLoop
