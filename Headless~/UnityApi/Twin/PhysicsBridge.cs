@@ -62,6 +62,7 @@ namespace UnityTwin
             Physics2D.s_AutoSyncTransforms = false;
             Physics2D.s_SimulationMode = SimulationMode2D.FixedUpdate;
             PhysicsSwitches.Reset();
+            LayerMatrix.Reset();
         }
 
         // ---- bodies -------------------------------------------------------------------------------------------------
@@ -159,10 +160,7 @@ namespace UnityTwin
                 Rebuild(collider);
         }
 
-        internal static void LayerChanged(GameObject go)
-        {
-            // Layers filter queries only (the twin's layer collision matrix lets every layer collide).
-        }
+        internal static void LayerChanged(GameObject go) => RefreshFilters(go);
 
         internal static void HierarchyChanged(Transform transform)
         {
@@ -223,10 +221,11 @@ namespace UnityTwin
                 }
                 def.Center = ToLocal(def.Center);
                 def.IsSensor = collider.isTrigger;
-                def.Friction = FrictionOf(collider);
-                def.Restitution = BouncinessOf(collider);
+                def.Friction = collider.Friction;
+                def.Restitution = collider.Bounciness;
                 def.RestitutionThreshold = Physics2D.s_BounceThreshold;
                 def.UserId = collider.m_InstanceId;
+                LayerMatrix.Filter(collider.gameObject.layer, out def.CategoryBits, out def.MaskBits);
                 B2Fixture fixture = host.CreateFixture(def);
                 if (fixture.IsNull)
                     continue;
@@ -318,7 +317,9 @@ namespace UnityTwin
             }
             world.SetContinuous(continuous);
             WarnAboutCompiledConstants(deltaTime);
+            FreezeBeforeStep();
             world.Step(deltaTime);
+            FreezeAfterStep();
             foreach (Rigidbody2D body in s_Bodies)
             {
                 if (body.bodyType == RigidbodyType2D.Static)
