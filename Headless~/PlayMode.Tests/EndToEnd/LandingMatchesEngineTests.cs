@@ -11,7 +11,7 @@ namespace Touchdown.Tests.Headless
     /// engine registers the contact"), so the message for Step i comes during Simulate call i. Point tolerance: one step's
     /// travel plus the contact offset. Truth is the engine: where the core's model of a mode differs, the case fails and says by how many steps.
     /// </summary>
-    public sealed class LandingMatchesEngineTests : PhysicsWorldFixture
+    public sealed class LandingMatchesEngineTests : ProbeFixture
     {
         static IEnumerable<TestCaseData> Cases()
         {
@@ -87,35 +87,6 @@ namespace Touchdown.Tests.Headless
                     start = new Vector2(0f, 3f);
                     velocity = new Vector2(2f, 3f);
                     return CreateBox("Ground", new Vector2(0f, -0.5f), new Vector2(40f, 1f));
-            }
-        }
-
-        static void AddProbe(LandingPredictor predictor, CastShape shape)
-        {
-            predictor.CastShape = shape;
-            switch (shape)
-            {
-                case CastShape.Ray: // the foot of a circle body: meets flat ground when the circle does
-                    AddCircle(predictor, 0.5f);
-                    predictor.ProbeOffset = new Vector2(0f, -0.5f);
-                    return;
-                case CastShape.Circle:
-                    AddCircle(predictor, 0.4f);
-                    predictor.ProbeRadius = 0.4f;
-                    return;
-                case CastShape.Capsule:
-                    AddCapsule(predictor, new Vector2(0.6f, 1.8f));
-                    predictor.ProbeSize = new Vector2(0.6f, 1.8f);
-                    predictor.CapsuleDirection = CapsuleDirection2D.Vertical;
-                    return;
-                case CastShape.Box:
-                    BoxCollider2D box = predictor.gameObject.AddComponent<BoxCollider2D>();
-                    box.size = new Vector2(0.8f, 1f);
-                    predictor.ProbeSize = box.size;
-                    return;
-                default: // AttachedColliders
-                    AddCapsule(predictor, new Vector2(0.6f, 1.8f));
-                    return;
             }
         }
 

@@ -11,7 +11,7 @@ namespace Touchdown.Tests.Headless
     /// must be the Simulate call during which the twin's Box2D sends OnCollisionEnter2D (the documented registration step) and the
     /// point on its contact (the segment between its manifold points), within one step's travel plus the contact offset.
     /// </summary>
-    public sealed class PolygonGroundTests : PhysicsWorldFixture
+    public sealed class PolygonGroundTests : ProbeFixture
     {
         // The first OnCollisionEnter2D with every contact point: a face landed on flat is touched along a segment, and the
         // predicted point may be anywhere on it.
@@ -118,35 +118,6 @@ namespace Touchdown.Tests.Headless
             polygon.transform.localScale = new Vector3(2f, 1f, 1f);
             polygon.points = new[] { new Vector2(-1f, 0f), new Vector2(3f, rise), new Vector2(5f, rise), new Vector2(5f, -2f), new Vector2(-1f, -2f) };
             return polygon;
-        }
-
-        static void AddProbe(LandingPredictor predictor, CastShape shape)
-        {
-            predictor.CastShape = shape;
-            switch (shape)
-            {
-                case CastShape.Ray:
-                    AddCircle(predictor, 0.5f);
-                    predictor.ProbeOffset = new Vector2(0f, -0.5f);
-                    return;
-                case CastShape.Circle:
-                    AddCircle(predictor, 0.4f);
-                    predictor.ProbeRadius = 0.4f;
-                    return;
-                case CastShape.Capsule:
-                    AddCapsule(predictor, new Vector2(0.6f, 1.8f));
-                    predictor.ProbeSize = new Vector2(0.6f, 1.8f);
-                    predictor.CapsuleDirection = CapsuleDirection2D.Vertical;
-                    return;
-                case CastShape.Box:
-                    BoxCollider2D box = predictor.gameObject.AddComponent<BoxCollider2D>();
-                    box.size = new Vector2(0.8f, 1f);
-                    predictor.ProbeSize = box.size;
-                    return;
-                default: // AttachedColliders
-                    AddCapsule(predictor, new Vector2(0.6f, 1.8f));
-                    return;
-            }
         }
     }
 }
