@@ -9,10 +9,12 @@ namespace Touchdown.Planning.Box2D.Tests
     /// <summary>
     /// Plans made against reference geometry are launched in Box2D 2.4.1 on the same boxes: a dynamic circle given the planned
     /// velocity must begin its first contact on the target's platform, with Box2D's contact point within 2 cm of the target
-    /// plus the distance it slides along the surface while Box2D's time of impact sinks it 3·slop (1.5 cm) past the contact
-    /// skin the fixed-step model predicts. How many land within a plain 2 cm is printed. Box2D at 50 Hz with its 2 m-per-step
-    /// translation cap is Unity's default (maxTranslationSpeed 100, contact offset 0.01 = b2_polygonRadius). Fixed seed;
-    /// targets are points on platform tops, starts on the ground beside the platforms, the constraints mixed.
+    /// (the planner's 1 cm plus Box2D's contact manifold). The pair is described to the core as the conformance suite does:
+    /// Box2D's circle of radius r against boxes with the 0.01 polygon skin is a probe of radius r − 0.01 with a contact skin
+    /// of 0.02, so both the collide phase (manifold points below r + 0.01) and the TOI target (r + 0.01 − 3·linearSlop) are
+    /// the engine's own. Box2D at 50 Hz with its 2 m-per-step translation cap is Unity's default (maxTranslationSpeed 100),
+    /// in both collision modes. Fixed seed; targets are points on platform tops, starts on the ground beside the platforms,
+    /// the constraints mixed.
     /// </summary>
     public class PlannedJumpsInBox2DTests : RequiresBox2D
     {
@@ -20,7 +22,7 @@ namespace Touchdown.Planning.Box2D.Tests
         const float k_Radius = 0.3f;
         const float k_Tolerance = 0.02f; // 2 cm, stated by the requirement: the planner's 1 cm plus Box2D's contact manifold
         const int k_Targets = 120;
-        const float k_ToiDepth = 3f * 0.005f; // 3·b2_linearSlop: b2TimeOfImpact's target lies this far inside r_A + r_B
+        const float k_PolygonSkin = 0.01f; // b2_polygonRadius, on every box
         static readonly Vector2 k_Gravity = new Vector2(0f, -9.81f);
 
         // Boxes as (centre, half size): the ground and five platforms at different heights and distances.
@@ -44,10 +46,11 @@ namespace Touchdown.Planning.Box2D.Tests
         }
 
         /// <summary>Launches a circle from <paramref name="start"/> with <paramref name="velocity"/>; the first begin-contact, or none.</summary>
-        static bool FirstContact(Vector2 start, Vector2 velocity, float damping, out Vector2 point, out long box)
+        static bool FirstContact(Vector2 start, Vector2 velocity, float damping, bool continuous, out Vector2 point, out long box)
         {
             using var world = new B2World(k_Gravity);
             world.SetAllowSleeping(false);
+            world.SetContinuous(continuous);
             for (int i = 0; i < k_Boxes.Length; i++)
             {
                 B2Body body = world.CreateBody(B2BodyType.Static, k_Boxes[i].Centre, 0f, 100 + i);
@@ -99,14 +102,24 @@ namespace Touchdown.Planning.Box2D.Tests
             }
         }
 
-        [Test]
-        public void PlannedVelocities_LaunchedInBox2D_TouchTheTargetWithin2cm()
+        /// <summary>The core's settings for this pair: Unity's defaults with the pair's total skin (see the class summary).</summary>
+        static PredictionSettings Settings(CollisionDetection detection)
         {
-            var caster = new ReferenceCaster(Reference(), ProbeShape.Circle(k_Radius));
+            PredictionSettings settings = PredictionSettings.Default;
+            settings.CollisionDetection = detection;
+            settings.ContactOffset = 2f * k_PolygonSkin;
+            return settings;
+        }
+
+        [TestCase(CollisionDetection.Continuous)]
+        [TestCase(CollisionDetection.Discrete)]
+        public void PlannedVelocities_LaunchedInBox2D_TouchTheTargetWithin2cm(CollisionDetection detection)
+        {
+            PredictionSettings settings = Settings(detection);
+            var caster = new ReferenceCaster(Reference(), ProbeShape.Circle(k_Radius - k_PolygonSkin));
             var random = new Random(4242);
             int found = 0, within = 0;
-            string worst = null;
-            float worstMiss = 0f;
+            float worst = 0f;
             for (int i = 0; i < k_Targets; i++)
             {
                 int platform = 1 + random.Next(k_Boxes.Length - 1);
@@ -123,33 +136,24 @@ namespace Touchdown.Planning.Box2D.Tests
                     _ => JumpConstraint.ApexHeight(centre.Y + half.Y + 1.5f),
                 };
                 var launch = new LaunchState(start, Vector2.Zero, k_Gravity, 1f, damping);
-                JumpPlan plan = JumpPlanner.Plan(launch, target, constraint, PredictionSettings.Default, ref caster);
+                JumpPlan plan = JumpPlanner.Plan(launch, target, constraint, settings, ref caster);
                 if (!plan.IsFound)
                     continue;
                 found++;
 
-                bool touched = FirstContact(start, plan.Velocity, damping, out Vector2 point, out long box);
+                bool touched = FirstContact(start, plan.Velocity, damping, detection == CollisionDetection.Continuous, out Vector2 point, out long box);
                 float miss = touched ? Vector2.Distance(point, target) : float.PositiveInfinity;
-                Assert.That(touched && box == 100 + platform, Is.True, $"target {i}: Box2D's first contact is box {box}, not the target's platform");
-                // Box2D stops a fast body by time of impact at r_A + r_B − 3·slop, 1.5 cm deeper than the contact skin the
-                // fixed-step model predicts, and reports its contact there: sinking that depth carries a body landing with
-                // speeds v_n into and v_t along the surface |v_t|/|v_n| × 1.5 cm further along it.
-                Vector2 impact = plan.Landing.ImpactVelocity;
-                float overshoot = k_ToiDepth * Math.Abs(impact.X) / Math.Max(Math.Abs(impact.Y), 1e-3f);
-                Assert.That(miss, Is.LessThanOrEqualTo(k_Tolerance + overshoot), $"target {i} {target}: Box2D touched at {point}");
-                if (miss <= k_Tolerance)
-                    within++;
-                else TestContext.WriteLine($"B2D {i} {target} from {start} damping {damping} {constraint.Fixed} {constraint.Value}: v {plan.Velocity} planned {plan.Landing.Point} body {plan.Landing.BodyPosition} step {plan.Landing.Step}; Box2D touched box {box} at {point} ({miss:F4} away)");
-                if (!(touched && box == 100 + platform && miss <= k_Tolerance) && miss > worstMiss)
-                {
-                    worstMiss = miss;
-                    worst = $"target {i} {target} from {start} damping {damping} {constraint.Fixed} {constraint.Value}: v {plan.Velocity} " +
-                        $"planned {plan.Landing.Point} step {plan.Landing.Step}; Box2D touched box {box} at {point} ({miss:F4} away)";
-                }
+                string context = $"{detection} target {i} {target} from {start} damping {damping} {constraint.Fixed} {constraint.Value}: " +
+                    $"v {plan.Velocity} planned {plan.Landing.Point} body {plan.Landing.BodyPosition} step {plan.Landing.Step}; " +
+                    $"Box2D touched box {box} at {point} ({miss:F4} away)";
+                Assert.That(touched && box == 100 + platform, Is.True, context);
+                Assert.That(miss, Is.LessThanOrEqualTo(k_Tolerance), context);
+                within++;
+                worst = Math.Max(worst, miss);
             }
-            TestContext.WriteLine($"{within} of {found} found plans touched within {k_Tolerance} m in Box2D ({k_Targets} targets)");
+            TestContext.WriteLine($"{detection}: {within} of {found} found plans touched within {k_Tolerance} m in Box2D " +
+                $"({k_Targets} targets, farthest {worst:F4} m)");
             Assert.That(found, Is.GreaterThan(k_Targets / 2), "enough targets must be planned to mean something");
-            Assert.That(within, Is.GreaterThan(0), worst);
         }
     }
 }
