@@ -98,7 +98,16 @@ namespace Touchdown
             {
                 float accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
                 if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, hint, out Vector2 velocity, out double time))
-                    return plan;
+                {
+                    // The centre cannot pass through the target itself (beyond this speed's reach, a jump of the path, over the
+                    // cap), yet the body's centre never needs to: aim where it rests when it sits on the target from above.
+                    if (attempt != 0 || !TryRestingOffset(ref caster, target, model.Gravity.Up, settings, constraint, ref casts, out Vector2 offset))
+                        return plan;
+                    aim = target + offset;
+                    accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
+                    if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, hint, out velocity, out time))
+                        return plan;
+                }
                 hint = time;
 
                 LandingResult landing = LandingSolver.Predict(model.With(velocity), settings, ref caster);
@@ -127,6 +136,29 @@ namespace Touchdown
             // Still closing in when the predictions ran out: not blocked, only not within the tolerance.
             return new JumpPlan(JumpPlanStatus.Unreachable, plan.Velocity, plan.Landing, high, plan.Miss, 0, 0);
         }
+
+        /// <summary>
+        /// The body's offset C − P from its contact point when it is lowered onto <paramref name="target"/> along gravity: one
+        /// sweep of the probe from <see cref="k_RestingDrop"/> above the target down to it, with the prediction's skin. False when
+        /// the sweep starts inside something, hits nothing, or touches farther from the target than the probe's own extent
+        /// (something else lies above it, or the target is on a ceiling or a wall).
+        /// </summary>
+        static bool TryRestingOffset<TCaster>(ref TCaster caster, Vector2 target, Vector2 up, in PredictionSettings settings,
+            in JumpConstraint constraint, ref int casts, out Vector2 offset)
+            where TCaster : ISegmentCaster
+        {
+            offset = Vector2.Zero;
+            float time = constraint.Fixed == JumpConstraint.Quantity.FlightTime ? constraint.Value : 0f; // moving terrain: a guess
+            casts++;
+            Vector2 above = target + k_RestingDrop * up;
+            if (!caster.Cast(new SweepQuery(above, target, settings.ContactOffset, false, time, time), out CastHit hit) || hit.StartedInside)
+                return false;
+            offset = hit.Centroid - hit.Point;
+            return Vector2.Distance(hit.Point, target) <= offset.Length() && offset.Length() < k_RestingDrop;
+        }
+
+        /// <summary>How far above the target <see cref="TryRestingOffset"/> starts its sweep: more than any character probe's extent (world units).</summary>
+        const float k_RestingDrop = 4f;
 
         /// <summary>A few float steps at the aim's magnitude: the model cannot place a path more finely than that.</summary>
         static float Resolution(Vector2 point) => 8f * 1.2e-7f * Math.Max(1f, Math.Max(Math.Abs(point.X), Math.Abs(point.Y)));

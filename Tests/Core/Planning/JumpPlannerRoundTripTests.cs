@@ -91,6 +91,8 @@ namespace Touchdown.Tests
                 if (plan.Status != JumpPlanStatus.Found)
                 {
                     firstFailure ??= context;
+                    TestContext.WriteLine($"not found: {context} rise {settings.RiseGravityMultiplier} fall {settings.FallGravityMultiplier} " +
+                        $"terminal {settings.TerminalSpeed} cap {settings.MaxTranslationSpeed} damping {damping} landing {plan.Landing.Point} surface {plan.Landing.SurfaceId}");
                     Assert.That(plan.Status, Is.EqualTo(JumpPlanStatus.Blocked).Or.EqualTo(JumpPlanStatus.Unreachable), context);
                     continue;
                 }
