@@ -46,7 +46,10 @@ namespace Touchdown
                     return false;
             }
             if (miss.Length() <= accuracy)
+            {
+                velocity = Canonical(velocity);
                 return velocity.Length() <= m_SpeedLimit;
+            }
             return TrySolveAlong(aim, time, accuracy, slope, ref velocity);
         }
 
@@ -101,7 +104,7 @@ namespace Touchdown
                     side = 1;
                 }
             }
-            velocity = w * across + u * up;
+            velocity = Canonical(w * across + u * up);
             bool solved = Math.Abs(f) <= target && settled;
             Nearest = !solved && settled && velocity.Length() <= m_SpeedLimit; // the aim lies in a jump: the closest path
             return solved && velocity.Length() <= m_SpeedLimit;

@@ -45,8 +45,13 @@ namespace Touchdown
             m_Gravity = new ControllerGravity(launch, settings);
             m_Linear = settings.IsPlainGravity || m_Gravity.Magnitude == 0f;
             m_DampingFactor = m_FixedStep ? 1.0 / (1.0 + settings.FixedDeltaTime * (double)launch.LinearDamping) : 1.0;
-            // Beyond the per-step cap the engine rescales the velocity, so a faster launch is the capped one in disguise.
-            m_SpeedLimit = m_FixedStep ? Math.Min(settings.MaxTranslationSpeed, PredictionLimits.MaxSpeed) : PredictionLimits.MaxSpeed;
+            // The engine caps the velocity after the first step's gravity and damping, v₁ = cap(r·(v₀ + h·a)), so a launch a
+            // little over the cap still reaches paths no slower launch does; yet every path's v₁ (|v₁| ≤ cap) is also the first
+            // velocity of v₀ = v₁/r − h·a, no faster than cap/r + h·|a| (see Canonical): anything beyond is that one in disguise.
+            m_SpeedLimit = m_FixedStep
+                ? (float)Math.Min(settings.MaxTranslationSpeed * (1.0 + settings.FixedDeltaTime * (double)launch.LinearDamping)
+                    + settings.FixedDeltaTime * (double)m_Gravity.MaxAcceleration, PredictionLimits.MaxSpeed)
+                : PredictionLimits.MaxSpeed;
             Evaluations = 0;
             Budget = budget;
             Nearest = false;
@@ -97,6 +102,35 @@ namespace Touchdown
             float f = (float)Math.Max(0.0, Math.Min(1.0, time / m_Step - (n - 1)));
             position = previous + f * (integrator.Position - previous);
             return FiniteMath.IsWithin(position, PredictionLimits.MaxCoordinate);
+        }
+
+        /// <summary>
+        /// The launch the engine cannot tell from <paramref name="velocity"/> that is not capped itself: a launch whose first step
+        /// is capped, v₁ = cap(r·(v₀ + h·a)), moves exactly as v₀′ = v₁/r − h·a(v₀′), whose first step lands on v₁ uncapped
+        /// (the multiplier in a follows v₀′'s own direction, so both are tried and the one that steps to v₁ kept). Every path
+        /// then has one launch, and the speed of a plan is the least that flies it. Other launches are returned unchanged.
+        /// </summary>
+        Vector2 Canonical(Vector2 velocity)
+        {
+            if (!m_FixedStep || !(velocity.LengthSquared() > m_Settings.MaxTranslationSpeed * m_Settings.MaxTranslationSpeed))
+                return velocity;
+            var hook = new NoExtraAcceleration();
+            var integrator = new FixedStepIntegrator(With(velocity), m_Settings);
+            integrator.Step(ref hook);
+            Vector2 first = integrator.Velocity;
+            float grow = (float)(1.0 + m_Settings.FixedDeltaTime * (double)m_Launch.LinearDamping);
+            float h = m_Settings.FixedDeltaTime;
+            Vector2 best = velocity;
+            for (int pass = 0; pass < 2; pass++)
+            {
+                Vector2 guess = first * grow - h * (pass == 0 ? m_Gravity.AccelerationFor(velocity) : m_Gravity.AccelerationFor(-velocity));
+                Vector2 candidate = first * grow - h * m_Gravity.AccelerationFor(guess);
+                var check = new FixedStepIntegrator(With(candidate), m_Settings);
+                check.Step(ref hook);
+                if (Vector2.Distance(check.Velocity, first) <= 1e-6f * Math.Max(1f, first.Length()) && candidate.Length() < best.Length())
+                    best = candidate;
+            }
+            return best;
         }
 
         /// <summary>

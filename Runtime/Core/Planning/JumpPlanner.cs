@@ -100,8 +100,12 @@ namespace Touchdown
                 if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, hint, out Vector2 velocity, out double time))
                 {
                     // The centre cannot pass through the target itself (beyond this speed's reach, a jump of the path, over the
-                    // cap), yet the body's centre never needs to: aim where it rests when it sits on the target from above.
-                    if (attempt != 0 || !TryRestingOffset(ref caster, target, model.Gravity.Up, settings, constraint, ref casts, out Vector2 offset))
+                    // cap), yet it never needs to: aim where the centre is when the probe touches the target, lowered onto it
+                    // along gravity, or else moved straight at it from the launch (a ceiling, a wall, a fast shot).
+                    Vector2 toward = model.Start - target;
+                    float distance = Math.Min(toward.Length(), k_TouchSweep);
+                    if (attempt != 0 || !(TryTouchOffset(ref caster, target, target + k_TouchSweep * model.Gravity.Up, settings, constraint, ref casts, out Vector2 offset)
+                        || (distance > 0f && TryTouchOffset(ref caster, target, target + distance / toward.Length() * toward, settings, constraint, ref casts, out offset))))
                         return plan;
                     aim = target + offset;
                     accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
@@ -138,27 +142,25 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// The body's offset C − P from its contact point when it is lowered onto <paramref name="target"/> along gravity: one
-        /// sweep of the probe from <see cref="k_RestingDrop"/> above the target down to it, with the prediction's skin. False when
-        /// the sweep starts inside something, hits nothing, or touches farther from the target than the probe's own extent
-        /// (something else lies above it, or the target is on a ceiling or a wall).
+        /// The body's offset C − P from its contact point when its probe is swept from <paramref name="from"/> straight onto
+        /// <paramref name="target"/> with the prediction's skin (one cast). False when the sweep starts inside something, hits
+        /// nothing, or touches farther from the target than the probe's own extent (something else lies in the way).
         /// </summary>
-        static bool TryRestingOffset<TCaster>(ref TCaster caster, Vector2 target, Vector2 up, in PredictionSettings settings,
+        static bool TryTouchOffset<TCaster>(ref TCaster caster, Vector2 target, Vector2 from, in PredictionSettings settings,
             in JumpConstraint constraint, ref int casts, out Vector2 offset)
             where TCaster : ISegmentCaster
         {
             offset = Vector2.Zero;
             float time = constraint.Fixed == JumpConstraint.Quantity.FlightTime ? constraint.Value : 0f; // moving terrain: a guess
             casts++;
-            Vector2 above = target + k_RestingDrop * up;
-            if (!caster.Cast(new SweepQuery(above, target, settings.ContactOffset, false, time, time), out CastHit hit) || hit.StartedInside)
+            if (!caster.Cast(new SweepQuery(from, target, settings.ContactOffset, false, time, time), out CastHit hit) || hit.StartedInside)
                 return false;
             offset = hit.Centroid - hit.Point;
-            return Vector2.Distance(hit.Point, target) <= offset.Length() && offset.Length() < k_RestingDrop;
+            return Vector2.Distance(hit.Point, target) <= offset.Length() && offset.Length() < k_TouchSweep;
         }
 
-        /// <summary>How far above the target <see cref="TryRestingOffset"/> starts its sweep: more than any character probe's extent (world units).</summary>
-        const float k_RestingDrop = 4f;
+        /// <summary>Longest sweep of <see cref="TryTouchOffset"/>: more than any character probe's extent (world units).</summary>
+        const float k_TouchSweep = 4f;
 
         /// <summary>A few float steps at the aim's magnitude: the model cannot place a path more finely than that.</summary>
         static float Resolution(Vector2 point) => 8f * 1.2e-7f * Math.Max(1f, Math.Max(Math.Abs(point.X), Math.Abs(point.Y)));
