@@ -13,15 +13,16 @@ namespace Touchdown.Planning.Box2D.Tests
     /// Box2D's circle of radius r against boxes with the 0.01 polygon skin is a probe of radius r − 0.01 with a contact skin
     /// of 0.02, so both the collide phase (manifold points below r + 0.01) and the TOI target (r + 0.01 − 3·linearSlop) are
     /// the engine's own. Box2D at 50 Hz with its 2 m-per-step translation cap is Unity's default (maxTranslationSpeed 100),
-    /// in both collision modes. Fixed seed; targets are points on platform tops, starts on the ground beside the platforms,
-    /// the constraints mixed.
+    /// in both collision modes. Fixed seed (TOUCHDOWN_PLANNER_SEED runs another); targets are points on platform tops,
+    /// starts on the ground beside the platforms, the constraints mixed.
     /// </summary>
     public class PlannedJumpsInBox2DTests : RequiresBox2D
     {
         const float k_Step = 0.02f;
         const float k_Radius = 0.3f;
         const float k_Tolerance = 0.02f; // 2 cm, stated by the requirement: the planner's 1 cm plus Box2D's contact manifold
-        const int k_Targets = 120;
+        const int k_Targets = 400;
+        const int k_Seed = 4242; // TOUCHDOWN_PLANNER_SEED runs another
         const float k_PolygonSkin = 0.01f; // b2_polygonRadius, on every box
         static readonly Vector2 k_Gravity = new Vector2(0f, -9.81f);
 
@@ -117,7 +118,8 @@ namespace Touchdown.Planning.Box2D.Tests
         {
             PredictionSettings settings = Settings(detection);
             var caster = new ReferenceCaster(Reference(), ProbeShape.Circle(k_Radius - k_PolygonSkin));
-            var random = new Random(4242);
+            int seed = int.TryParse(Environment.GetEnvironmentVariable("TOUCHDOWN_PLANNER_SEED"), out int chosen) ? chosen : k_Seed;
+            var random = new Random(seed);
             int found = 0, within = 0;
             float worst = 0f;
             for (int i = 0; i < k_Targets; i++)
@@ -147,7 +149,7 @@ namespace Touchdown.Planning.Box2D.Tests
                 if (detection == CollisionDetection.Discrete)
                     point.Y = target.Y;
                 float miss = touched ? Vector2.Distance(point, target) : float.PositiveInfinity;
-                string context = $"{detection} target {i} {target} from {start} damping {damping} {constraint.Fixed} {constraint.Value}: " +
+                string context = $"{detection} seed {seed} target {i} {target} from {start} damping {damping} {constraint.Fixed} {constraint.Value}: " +
                     $"v {plan.Velocity} planned {plan.Landing.Point} body {plan.Landing.BodyPosition} step {plan.Landing.Step}; " +
                     $"Box2D touched box {box} at {point} ({miss:F4} away)";
                 Assert.That(touched && box == 100 + platform, Is.True, context);
@@ -155,7 +157,7 @@ namespace Touchdown.Planning.Box2D.Tests
                 within++;
                 worst = Math.Max(worst, miss);
             }
-            TestContext.WriteLine($"{detection}: {within} of {found} found plans touched within {k_Tolerance} m in Box2D " +
+            TestContext.WriteLine($"{detection}, seed {seed}: {within} of {found} found plans touched within {k_Tolerance} m in Box2D " +
                 $"({k_Targets} targets, farthest {worst:F4} m)");
             Assert.That(found, Is.GreaterThan(k_Targets / 2), "enough targets must be planned to mean something");
         }

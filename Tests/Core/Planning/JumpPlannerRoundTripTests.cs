@@ -17,9 +17,11 @@ namespace Touchdown.Tests
         const int k_DefaultSeed = 20261218;
 
         /// <summary>
-        /// Share of round trips that must be found: 967 of 1000 with the default seed (964 with seed 7). The others end Blocked or Unreachable,
-        /// never with a wrong answer: the planner took another root that is blocked, or the aim fell in a jump of the fixed-step
-        /// path (rise ≠ fall multipliers switch at a step), or a corrected aim left the window (see the planner docs).
+        /// Share of round trips that must be found: 982 of 1000 with the default seed (976 with seed 7). The others end Blocked
+        /// or Unreachable, never with a wrong answer: a box probe meeting a face or a corner flat on, where its contact point
+        /// is not where the aim moves it; a curved surface under a fixed flight time; a constrained speed above the speed cap,
+        /// which the engine rescales at the first step; or the aim fell in a jump of the fixed-step path (rise ≠ fall
+        /// multipliers switch at a step). Every one is printed.
         /// </summary>
         const double k_RequiredFound = 0.95;
 
