@@ -18,10 +18,10 @@ namespace Touchdown.Tests
 
         /// <summary>
         /// Share of round trips that must be found: 982 of 1000 with the default seed (976 with seed 7). The others end Blocked
-        /// or Unreachable, never with a wrong answer: a box probe meeting a face or a corner flat on, where its contact point
-        /// is not where the aim moves it; a curved surface under a fixed flight time; a constrained speed above the speed cap,
-        /// which the engine rescales at the first step; or the aim fell in a jump of the fixed-step path (rise ≠ fall
-        /// multipliers switch at a step). Every one is printed.
+        /// or Unreachable, never with a wrong answer. Causes seen: a box probe meeting a face or a corner flat on, where its
+        /// contact point is not where the aim moves it; a curved surface under a fixed flight time; a constrained speed above
+        /// the speed cap (a launch the engine rescales at the first step, so no launch of exactly that speed stays distinct);
+        /// the aim in a jump of the fixed-step path (rise ≠ fall multipliers switch at a step). Every one is printed.
         /// </summary>
         const double k_RequiredFound = 0.95;
 
