@@ -13,7 +13,9 @@ namespace Touchdown
     /// time τ meets the constraint (<c>Documentation~/jump-planner.md</c> derives it). Each candidate is then predicted with
     /// the caller's caster and settings, so the answer is checked against the same probe shape and world as any prediction:
     /// when the contact lies off the target by the probe's own extent (a circle touches before its centre arrives), the aim
-    /// point is moved by that offset and solved again; when something else is touched first, the other arc is tried.
+    /// point is moved by that offset and solved again; when no launch passes the centre through the target itself, the first
+    /// aim is where the centre is when the probe is swept onto the target; when something else is touched first, the other
+    /// arc is tried.
     /// </para>
     /// </summary>
     public static class JumpPlanner
@@ -32,7 +34,8 @@ namespace Touchdown
 
         /// <summary>
         /// Most predictions per arc: the first aims at the target, later ones correct the aim for the probe's extent
-        /// (casts per plan are therefore at most 2 × this × <see cref="PredictionLimits.MaxCasts(int)"/> of the effective steps).
+        /// (casts per plan are therefore at most 2 × (this × <see cref="PredictionLimits.MaxCasts(int)"/> of the effective steps + 2),
+        /// the 2 being the sweeps that may place the first aim).
         /// </summary>
         public const int MaxPredictionsPerArc = 6;
 
