@@ -29,8 +29,11 @@ namespace Touchdown
 
         const float k_MinSweepLength = 1e-6f;       // world units; shorter sweeps cannot move into anything
         const float k_MinSeparation = 1e-5f;        // world units; closer than this the centre counts as inside
+        const float k_FaceProbeReach = 0.25f;       // world units; first distance a point inside is pushed out to find a face
+        const float k_MaxFaceProbeReach = 4096f;    // world units; colliders larger than this are not probed further
 
         readonly RaycastHit2D[] m_Hits;
+        readonly Collider2D[] m_Overlaps;
         readonly Collider2D[] m_SurfaceLog = new Collider2D[SurfaceLogCapacity];
         int m_LoggedHits;
         PhysicsScene2D m_Scene;
@@ -51,6 +54,7 @@ namespace Touchdown
             if (hitCapacity < 1)
                 throw new ArgumentException("The hit buffer needs at least one entry.", nameof(hitCapacity));
             m_Hits = new RaycastHit2D[hitCapacity];
+            m_Overlaps = new Collider2D[hitCapacity];
         }
 
         /// <summary>Entries in the preallocated hit buffer.</summary>
@@ -143,47 +147,66 @@ namespace Touchdown
                 length = k_MinSweepLength;
             int count = shape.Cast(m_Scene, origin, direction, length, inflation, m_Filter, m_Hits);
 
-            int best = -1;
-            float bestDistance = float.PositiveInfinity;
-            Vector2 bestNormal = default;
+            var best = new Candidate { Distance = float.PositiveInfinity };
             for (int i = 0; i < count; i++)
             {
                 RaycastHit2D candidate = m_Hits[i];
-                Collider2D collider = candidate.collider;
-                if (collider == null || IsOwn(collider) || (!m_Filter.useTriggers && collider.isTrigger) || RejectedByMotion(collider))
-                    continue;
-                float distance = candidate.distance;
-                Vector2 normal = candidate.normal;
-                if (!query.Conservative)
+                Consider(candidate.collider, candidate.distance, candidate.normal, candidate.point, candidate.centroid, query.Conservative,
+                    origin, direction, stationary, ref best);
+            }
+            if (!query.Conservative && !m_SeesStartOverlaps)
+            {
+                // With Physics2D.queriesStartInColliders off a cast may hide what it starts in (Unity only says so for rays): an
+                // overlap query, which that setting never affects, finds the surfaces the probe already touches.
+                int overlaps = shape.Overlap(m_Scene, origin, inflation, m_Filter, m_Overlaps);
+                for (int i = 0; i < overlaps; i++)
                 {
-                    if (distance <= 0f)
-                    {
-                        if (!AcceptStartedInside(collider, origin, direction, stationary, ref normal))
-                            continue;
-                    }
-                    else if (stationary)
-                        continue; // a probe that does not move cannot reach what it does not already touch
-                    else if (Vector2.Dot(normal, direction) >= 0f || (m_OneWayPlatforms && PassesThrough(collider, normal)))
-                        continue;
-                }
-                if (distance < bestDistance)
-                {
-                    best = i;
-                    bestDistance = distance;
-                    bestNormal = normal;
+                    Collider2D collider = m_Overlaps[i];
+                    if (collider != null)
+                        Consider(collider, 0f, -direction, collider.ClosestPoint(origin), origin, false, origin, direction, stationary, ref best);
+                    m_Overlaps[i] = null; // hold no references between predictions
                 }
             }
-            if (best < 0)
+            if (best.Collider == null)
                 return false;
 
-            RaycastHit2D chosen = m_Hits[best];
-            bool startedInside = bestDistance <= 0f;
-            float fraction = startedInside ? 0f : Math.Min(1f, bestDistance / length);
+            bool startedInside = best.Distance <= 0f;
+            float fraction = startedInside ? 0f : Math.Min(1f, best.Distance / length);
             // centroid is the cast shape's centre at contact (the point itself for a plain ray): remove the offset to get the probe centre.
-            Vector2 centre = startedInside ? centreStart : chosen.centroid - shape.Offset;
-            hit = new CastHit(chosen.point.ToNumerics(), bestNormal.ToNumerics(), centre.ToNumerics(), fraction,
-                Log(chosen.collider), startedInside);
+            Vector2 centre = startedInside ? centreStart : best.Centroid - shape.Offset;
+            hit = new CastHit(best.Point.ToNumerics(), best.Normal.ToNumerics(), centre.ToNumerics(), fraction,
+                Log(best.Collider), startedInside);
             return true;
+        }
+
+        // The nearest qualifying hit of one sweep so far.
+        struct Candidate
+        {
+            public Collider2D Collider;
+            public float Distance;
+            public Vector2 Normal, Point, Centroid;
+        }
+
+        // Applies the hit rules to one reported collider (distance 0: the probe starts touching it) and keeps it when nearest.
+        void Consider(Collider2D collider, float distance, Vector2 normal, Vector2 point, Vector2 centroid, bool conservative,
+            Vector2 origin, Vector2 direction, bool stationary, ref Candidate best)
+        {
+            if (collider == null || IsOwn(collider) || (!m_Filter.useTriggers && collider.isTrigger) || RejectedByMotion(collider))
+                return;
+            if (!conservative)
+            {
+                if (distance <= 0f)
+                {
+                    if (!AcceptStartedInside(collider, origin, direction, stationary, ref normal, ref point))
+                        return;
+                }
+                else if (stationary)
+                    return; // a probe that does not move cannot reach what it does not already touch
+                else if (Vector2.Dot(normal, direction) >= 0f || (m_OneWayPlatforms && PassesThrough(collider, normal)))
+                    return;
+            }
+            if (distance < best.Distance)
+                best = new Candidate { Collider = collider, Distance = distance, Normal = normal, Point = point, Centroid = centroid };
         }
 
         bool IsOwn(Collider2D collider)
@@ -194,19 +217,67 @@ namespace Touchdown
         }
 
         // Unity reports a probe that starts overlapping with distance 0 and the normal = −direction, which cannot tell entering from
-        // leaving. The direction from the collider's closest point to the shape centre can: moving along it means leaving.
-        bool AcceptStartedInside(Collider2D collider, Vector2 centre, Vector2 direction, bool stationary, ref Vector2 normal)
+        // leaving. The direction from the collider's closest point to the shape centre can: moving along it means leaving. A centre
+        // inside the collider (a ray's is the reported point) is put on the collider's nearest face.
+        bool AcceptStartedInside(Collider2D collider, Vector2 centre, Vector2 direction, bool stationary, ref Vector2 normal, ref Vector2 point)
         {
-            Vector2 away = centre - collider.ClosestPoint(centre);
+            Vector2 closest = collider.ClosestPoint(centre);
+            Vector2 away = centre - closest;
             float separation = away.magnitude;
             bool oneWay = m_OneWayPlatforms && IsOneWay(collider);
             if (!(separation > k_MinSeparation))
-                return !oneWay; // centre inside the collider: a one-way platform is being passed through; anything else holds the body
+            {
+                // Centre inside: Box2D separates a point from a polygon along the face it penetrates least. A one-way platform
+                // swept from inside is being passed through (the engine keeps a contact it began disabled so); at a pose (a
+                // stationary check: where a step left the body) that face's normal decides whether the body has landed in it.
+                NearestFace(collider, centre, out Vector2 face, out Vector2 onFace);
+                if (oneWay && (!stationary || PassesThrough(collider, face)))
+                    return false;
+                normal = face;
+                point = onFace;
+                return true;
+            }
             Vector2 outward = away / separation;
             if ((!stationary && Vector2.Dot(outward, direction) >= 0f) || (oneWay && PassesThrough(collider, outward)))
                 return false;
             normal = outward;
             return true;
+        }
+
+        // The face of the collider nearest to a point inside it, among the four faces square to the collider's transform (a
+        // BoxCollider2D's, exactly): ClosestPoint from a point pushed out through each face gives its depth along that axis.
+        static void NearestFace(Collider2D collider, Vector2 inside, out Vector2 normal, out Vector2 point)
+        {
+            Vector2 up = ((Vector2)collider.transform.up).normalized;
+            if (!(up.sqrMagnitude > 0.5f))
+                up = Vector2.up;
+            normal = up;
+            point = inside;
+            float least = float.PositiveInfinity;
+            for (int side = 0; side < 4; side++)
+            {
+                Vector2 axis = side == 0 ? up : side == 1 ? -up : side == 2 ? new Vector2(up.y, -up.x) : new Vector2(-up.y, up.x);
+                float depth = DepthAlong(collider, inside, axis);
+                if (depth < least)
+                {
+                    least = depth;
+                    normal = axis;
+                    point = inside + depth * axis;
+                }
+            }
+        }
+
+        // How far the collider's surface lies from an inside point along a unit axis (+∞ when it could not be left within the reach).
+        static float DepthAlong(Collider2D collider, Vector2 inside, Vector2 axis)
+        {
+            for (float reach = k_FaceProbeReach; reach <= k_MaxFaceProbeReach; reach *= 2f)
+            {
+                Vector2 outside = inside + reach * axis;
+                Vector2 surface = collider.ClosestPoint(outside);
+                if ((outside - surface).sqrMagnitude > k_MinSeparation * k_MinSeparation)
+                    return Math.Max(0f, Vector2.Dot(surface - inside, axis));
+            }
+            return float.PositiveInfinity;
         }
 
         bool PassesThrough(Collider2D collider, Vector2 normal) =>
