@@ -13,7 +13,9 @@ namespace Touchdown
     /// time τ meets the constraint (<c>Documentation~/jump-planner.md</c> derives it). Each candidate is then predicted with
     /// the caller's caster and settings, so the answer is checked against the same probe shape and world as any prediction:
     /// when the contact lies off the target by the probe's own extent (a circle touches before its centre arrives), the aim
-    /// point is moved by that offset and solved again; when something else is touched first, the other arc is tried.
+    /// point is moved by that offset and solved again; when no launch passes the centre through the target itself, the first
+    /// aim is where the centre is when the probe is swept onto the target; when something else is touched first, the other
+    /// arc is tried.
     /// </para>
     /// </summary>
     public static class JumpPlanner
@@ -32,7 +34,8 @@ namespace Touchdown
 
         /// <summary>
         /// Most predictions per arc: the first aims at the target, later ones correct the aim for the probe's extent
-        /// (casts per plan are therefore at most 2 × this × <see cref="PredictionLimits.MaxCasts(int)"/> of the effective steps).
+        /// (casts per plan are therefore at most 2 × (this × <see cref="PredictionLimits.MaxCasts(int)"/> of the effective steps + 2),
+        /// the 2 being the sweeps that may place the first aim).
         /// </summary>
         public const int MaxPredictionsPerArc = 6;
 
@@ -98,7 +101,20 @@ namespace Touchdown
             {
                 float accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
                 if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, hint, out Vector2 velocity, out double time))
-                    return plan;
+                {
+                    // The centre cannot pass through the target itself (beyond this speed's reach, a jump of the path, over the
+                    // cap), yet it never needs to: aim where the centre is when the probe touches the target, lowered onto it
+                    // along gravity, or else moved straight at it from the launch (a ceiling, a wall, a fast shot).
+                    Vector2 toward = model.Start - target;
+                    float distance = Math.Min(toward.Length(), k_TouchSweep);
+                    if (attempt != 0 || !(TryTouchOffset(ref caster, target, target + k_TouchSweep * model.Gravity.Up, settings, constraint, ref casts, out Vector2 offset)
+                        || (distance > 0f && TryTouchOffset(ref caster, target, target + distance / toward.Length() * toward, settings, constraint, ref casts, out offset))))
+                        return plan;
+                    aim = target + offset;
+                    accuracy = Math.Max(k_SolveFraction * tolerance, Resolution(aim));
+                    if (!ArcSearch.TrySolve(ref model, constraint, high, aim, accuracy, hint, out velocity, out time))
+                        return plan;
+                }
                 hint = time;
 
                 LandingResult landing = LandingSolver.Predict(model.With(velocity), settings, ref caster);
@@ -127,6 +143,27 @@ namespace Touchdown
             // Still closing in when the predictions ran out: not blocked, only not within the tolerance.
             return new JumpPlan(JumpPlanStatus.Unreachable, plan.Velocity, plan.Landing, high, plan.Miss, 0, 0);
         }
+
+        /// <summary>
+        /// The body's offset C − P from its contact point when its probe is swept from <paramref name="from"/> straight onto
+        /// <paramref name="target"/> with the prediction's skin (one cast). False when the sweep starts inside something, hits
+        /// nothing, or touches farther from the target than the probe's own extent (something else lies in the way).
+        /// </summary>
+        static bool TryTouchOffset<TCaster>(ref TCaster caster, Vector2 target, Vector2 from, in PredictionSettings settings,
+            in JumpConstraint constraint, ref int casts, out Vector2 offset)
+            where TCaster : ISegmentCaster
+        {
+            offset = Vector2.Zero;
+            float time = constraint.Fixed == JumpConstraint.Quantity.FlightTime ? constraint.Value : 0f; // moving terrain: a guess
+            casts++;
+            if (!caster.Cast(new SweepQuery(from, target, settings.ContactOffset, false, time, time), out CastHit hit) || hit.StartedInside)
+                return false;
+            offset = hit.Centroid - hit.Point;
+            return Vector2.Distance(hit.Point, target) <= offset.Length() && offset.Length() < k_TouchSweep;
+        }
+
+        /// <summary>Longest sweep of <see cref="TryTouchOffset"/>: more than any character probe's extent (world units).</summary>
+        const float k_TouchSweep = 4f;
 
         /// <summary>A few float steps at the aim's magnitude: the model cannot place a path more finely than that.</summary>
         static float Resolution(Vector2 point) => 8f * 1.2e-7f * Math.Max(1f, Math.Max(Math.Abs(point.X), Math.Abs(point.Y)));
