@@ -13,11 +13,11 @@ namespace Touchdown.Tests
     /// </summary>
     public class JumpPlannerRoundTripTests
     {
-        const int k_DefaultCases = 1000;
+        const int k_DefaultCases = 2000;
         const int k_DefaultSeed = 20261218;
 
         /// <summary>
-        /// Share of round trips that must be found: 982 of 1000 with the default seed (976 with seed 7). The others end Blocked
+        /// Share of round trips that must be found: 1954 of 2000 with the default seed. The others end Blocked
         /// or Unreachable, never with a wrong answer. Causes seen: a box probe meeting a face or a corner flat on, where its
         /// contact point is not where the aim moves it; a curved surface under a fixed flight time; a constrained speed above
         /// the speed cap (a launch the engine rescales at the first step, so no launch of exactly that speed stays distinct);
