@@ -76,7 +76,21 @@ namespace Touchdown.Cli.Tests
             yield return Case("ChainPointFarAway", "scenarios[0].terrain[0].points[1]", "[2, -1e30]", "scenarios[0].terrain[0].points[1][1]", "expected a coordinate within");
         }
 
+        // Bounce and moving-terrain fields (materials, bounces, terrain motion).
+        static IEnumerable<TestCaseData> BounceAndMoverCases()
+        {
+            yield return new TestCaseData("scenarios[0].predictor.bounces", "-1", "scenarios[0].predictor.bounces", "expected an integer in [0, 999], got -1").SetName("Bounces_Negative");
+            yield return new TestCaseData("scenarios[0].predictor.bounces", "1.5", "scenarios[0].predictor.bounces", "expected an integer").SetName("Bounces_Fraction");
+            yield return new TestCaseData("scenarios[0].predictor.bounces", "null", "scenarios[0].predictor.bounces", "expected").SetName("Bounces_Null");
+            yield return new TestCaseData("scenarios[0].body.restitution", "-0.5", "scenarios[0].body.restitution", "expected a restitution in [0, 1000000], got -0.5").SetName("Restitution_Negative");
+            yield return new TestCaseData("scenarios[0].terrain[1].friction", "-1", "scenarios[0].terrain[1].friction", "expected a friction coefficient in").SetName("TerrainFriction_Negative");
+            yield return new TestCaseData("scenarios[0].terrain[1].velocity", "[1]", "scenarios[0].terrain[1].velocity", "").SetName("TerrainVelocity_OneComponent");
+            yield return new TestCaseData("scenarios[0].terrain[2].velocity", "[1e30, 0]", "scenarios[0].terrain[2].velocity[0]", "expected a speed").SetName("TerrainVelocity_Huge");
+            yield return new TestCaseData("scenarios[0].terrain[0].angularVelocity", "1e6", "scenarios[0].terrain[0].angularVelocity", "expected an angular velocity").SetName("AngularVelocity_Huge");
+        }
+
         [TestCaseSource(nameof(Cases))]
+        [TestCaseSource(nameof(BounceAndMoverCases))]
         public void Predict_BadField_ExitTwoWithOneLineNamingThePath(string path, string rawJson, string expectedPath, string expectedProblem)
         {
             string file = TempFiles.Write(ScenarioJson.With(path, rawJson));
@@ -91,6 +105,7 @@ namespace Touchdown.Cli.Tests
         }
 
         [TestCaseSource(nameof(Cases))]
+        [TestCaseSource(nameof(BounceAndMoverCases))]
         public void Draw_BadField_ExitTwoWithOneLineNamingThePath(string path, string rawJson, string expectedPath, string expectedProblem)
         {
             string file = TempFiles.Write(ScenarioJson.With(path, rawJson));

@@ -117,30 +117,5 @@ namespace Touchdown.Cli.Tests
             Assert.That(landing.GetProperty("surface").GetString(), Is.EqualTo("wall"));
             Assert.That(landing.GetProperty("point")[0].GetSingle(), Is.EqualTo(2.8f).Within(1e-4f));
         }
-
-        static IEnumerable<TestCaseData> FieldCases()
-        {
-            yield return new TestCaseData("scenarios[0].predictor.bounces", "-1", "scenarios[0].predictor.bounces", "expected an integer in [0, 999], got -1").SetName("Bounces_Negative");
-            yield return new TestCaseData("scenarios[0].predictor.bounces", "1.5", "scenarios[0].predictor.bounces", "expected an integer").SetName("Bounces_Fraction");
-            yield return new TestCaseData("scenarios[0].predictor.bounces", "null", "scenarios[0].predictor.bounces", "expected").SetName("Bounces_Null");
-            yield return new TestCaseData("scenarios[0].body.restitution", "-0.5", "scenarios[0].body.restitution", "expected a restitution in [0, 1000000], got -0.5").SetName("Restitution_Negative");
-            yield return new TestCaseData("scenarios[0].terrain[1].friction", "-1", "scenarios[0].terrain[1].friction", "expected a friction coefficient in").SetName("TerrainFriction_Negative");
-            yield return new TestCaseData("scenarios[0].terrain[1].velocity", "[1]", "scenarios[0].terrain[1].velocity", "").SetName("TerrainVelocity_OneComponent");
-            yield return new TestCaseData("scenarios[0].terrain[2].velocity", "[1e30, 0]", "scenarios[0].terrain[2].velocity[0]", "expected a speed").SetName("TerrainVelocity_Huge");
-            yield return new TestCaseData("scenarios[0].terrain[0].angularVelocity", "1e6", "scenarios[0].terrain[0].angularVelocity", "expected an angular velocity").SetName("AngularVelocity_Huge");
-        }
-
-        [TestCaseSource(nameof(FieldCases))]
-        public void Predict_BadBounceOrMoverField_OneLineNamingThePath(string path, string rawJson, string expectedPath, string problem)
-        {
-            string file = TempFiles.Write(ScenarioJson.With(path, rawJson));
-
-            CliRun run = CliRun.Of("predict", file);
-
-            Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": " + expectedPath + ": "));
-            Assert.That(run.ErrorLines[0], Does.Contain(problem));
-        }
     }
 }
