@@ -31,11 +31,12 @@ namespace Touchdown.Editor
         static readonly LabelCache s_Labels = new LabelCache();
         static GUIStyle s_LabelStyle;
 
-        // bridgeCutPath: a full buffer means the path was cut short before this contact (false through bounces, where the
-        // buffer holds later flights after it).
-        public static void Draw(in LandingPrediction prediction, Vector3[] arc, int count, float labelSeconds, Vector3 origin, bool selected,
+        // bridgeCutPath: when the prediction's path was cut short (PathTruncated) a faint line bridges its end to the contact
+        // (false through bounces, where the path holds later flights after the first contact).
+        public static void Draw(in LandingPrediction prediction, ReadOnlySpan<Vector3> arc, float labelSeconds, Vector3 origin, bool selected,
             bool bridgeCutPath = true)
         {
+            int count = arc.Length;
             ArcOutcome outcome = ArcOutcomes.From(prediction.Status, prediction.Surface);
             if (outcome == ArcOutcome.None)
                 return;
@@ -49,7 +50,7 @@ namespace Touchdown.Editor
             try
             {
                 Gizmos.matrix = Matrix4x4.identity;
-                DrawPath(palette, outcome, arc, count, alpha);
+                DrawPath(palette, outcome, arc, alpha);
                 Vector3 labelAt = count > 0 ? arc[count - 1] : origin;
                 if (count > 0)
                 {
@@ -57,7 +58,7 @@ namespace Touchdown.Editor
                     Handles.DrawWireDisc(arc[0], Vector3.forward, HandleUtility.GetHandleSize(arc[0]) * k_LaunchRingSize);
                 }
                 if (ArcOutcomes.HasContact(outcome))
-                    labelAt = DrawMarker(prediction, arc, bridgeCutPath ? count : 0, color, labelAt.z);
+                    labelAt = DrawMarker(prediction, arc, bridgeCutPath && prediction.PathTruncated, color, labelAt.z);
                 if (selected && GizmoPreferences.ShowLabel)
                     DrawLabel(prediction, labelSeconds, labelAt, color);
             }
@@ -69,8 +70,9 @@ namespace Touchdown.Editor
             }
         }
 
-        static void DrawPath(in ArcPalette palette, ArcOutcome outcome, Vector3[] arc, int count, float alpha)
+        static void DrawPath(in ArcPalette palette, ArcOutcome outcome, ReadOnlySpan<Vector3> arc, float alpha)
         {
+            int count = arc.Length;
             if (count < 2)
                 return;
             int chunks = outcome == ArcOutcome.NoLanding ? ArcPalette.FadeChunks : 1;
@@ -80,12 +82,12 @@ namespace Touchdown.Editor
                 if (length < 2)
                     continue;
                 Gizmos.color = palette.ChunkColor(outcome, chunk, chunks).ScaleAlpha(alpha).ToUnity();
-                Gizmos.DrawLineStrip(new ReadOnlySpan<Vector3>(arc, start, length), false);
+                Gizmos.DrawLineStrip(arc.Slice(start, length), false);
             }
         }
 
         // Returns where the label goes: just off the surface, along the normal.
-        static Vector3 DrawMarker(in LandingPrediction prediction, Vector3[] arc, int count, DisplayColor color, float z)
+        static Vector3 DrawMarker(in LandingPrediction prediction, ReadOnlySpan<Vector3> arc, bool bridge, DisplayColor color, float z)
         {
             Vector2 point2 = prediction.Point;
             Vector2 normal = prediction.Normal;
@@ -94,8 +96,8 @@ namespace Touchdown.Editor
             var body = new Vector3(body2.x, body2.y, z);
 
             Gizmos.color = color.ScaleAlpha(k_ConnectorAlpha).ToUnity();
-            if (count > 0 && count == arc.Length)
-                Gizmos.DrawLine(arc[count - 1], body); // the buffer cut the path short: bridge the rest
+            if (bridge && arc.Length > 0)
+                Gizmos.DrawLine(arc[arc.Length - 1], body); // the buffer cut the path short: bridge the rest
             Gizmos.DrawLine(body, point);
 
             float size = DrawPad(point, prediction.Result.Normal, color, 1f);

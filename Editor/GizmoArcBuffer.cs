@@ -8,7 +8,7 @@ namespace Touchdown.Editor
     internal static class GizmoArcBuffer
     {
         const int k_InitialArcPoints = 512;
-        const int k_MaxArcPoints = 8192;   // caps the buffer (and the predictor's own path buffer, which grows to match)
+        const int k_MaxArcPoints = LandingPredictor.MaxPathPoints; // caps the buffer (and the predictor's own path buffer, which grows to match)
 
         static Vector3[] s_Arc = new Vector3[k_InitialArcPoints];
 

@@ -13,8 +13,7 @@ namespace Touchdown.Editor
         {
             if (!predictor.PreviewJump || !predictor.enabled || !predictor.gameObject.activeInHierarchy)
                 return;
-            if (!Application.isPlaying)
-                Physics2D.SyncTransforms(); // Edit mode has no simulation step to move dragged platforms into the physics world
+            EditModePhysicsSync.SyncOncePerRepaint(); // Edit mode has no simulation step to move dragged platforms into the physics world
 
             Vector2 launch = LaunchPosition(predictor);
             Vector2 target = launch + predictor.PreviewJumpTarget;

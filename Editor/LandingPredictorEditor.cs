@@ -3,8 +3,8 @@ using UnityEngine;
 
 namespace Touchdown.Editor
 {
-    // The LandingPredictor inspector: the default field list (tooltips and ranges stay on the fields), plus only what attributes
-    // cannot say: setup warnings next to the field they concern, a read-only live readout in Play mode, and in the Scene view a
+    // The LandingPredictor inspector: the default field list (tooltips and ranges stay on the fields; the settings struct's fields
+    // are drawn inline, under their own headers, as if they were the component's), plus only what attributes cannot say: setup warnings next to the field they concern, a read-only live readout in Play mode, and in the Scene view a
     // handle that drags the editor-only preview launch velocity and one that drags the previewed jump's target.
     [CustomEditor(typeof(LandingPredictor)), CanEditMultipleObjects]
     internal sealed class LandingPredictorEditor : UnityEditor.Editor
@@ -19,8 +19,10 @@ namespace Touchdown.Editor
             bool enterChildren = true;
             while (property.NextVisible(enterChildren))
             {
-                enterChildren = false;
                 string path = property.propertyPath;
+                enterChildren = path == PredictorFieldNames.Settings;
+                if (enterChildren)
+                    continue; // its fields come next, drawn one by one
                 using (new EditorGUI.DisabledScope(path == PredictorFieldNames.Script))
                     EditorGUILayout.PropertyField(property, true);
                 SetupHelpBoxes.DrawAfterField(path);

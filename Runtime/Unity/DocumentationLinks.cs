@@ -1,7 +1,7 @@
 namespace Touchdown
 {
     /// <summary>Where the package's documentation lives; the one source for every <c>[HelpURL]</c> and inspector link.</summary>
-    public static class DocumentationLinks
+    internal static class DocumentationLinks
     {
         /// <summary>The package's documentation folder (Documentation~ in the repository).</summary>
         public const string Root = "https://github.com/touchdown-dev/touchdown/blob/main/Documentation~/";

@@ -16,13 +16,22 @@ namespace Touchdown
         /// <summary>The collider that will be touched; null when nothing was hit or the collider was destroyed since.</summary>
         public readonly Collider2D Collider;
 
+        /// <summary>
+        /// True when the path written with this prediction was cut short because its buffer filled before the path ended (it then
+        /// holds the path's first points): the <c>arc</c> buffer of an explicit-launch prediction, or
+        /// <see cref="LandingPredictor.LastPath"/> (at most <see cref="LandingPredictor.MaxPathPoints"/> points) for a body
+        /// prediction. False when the whole path fit or no path was asked for.
+        /// </summary>
+        public readonly bool PathTruncated;
+
         readonly Vector2 m_CenterOfMassOffset;
 
-        internal LandingPrediction(in LandingResult result, Collider2D collider, Vector2 centerOfMassOffset)
+        internal LandingPrediction(in LandingResult result, Collider2D collider, Vector2 centerOfMassOffset, bool pathTruncated = false)
         {
             Result = result;
             Collider = collider;
             m_CenterOfMassOffset = centerOfMassOffset;
+            PathTruncated = pathTruncated;
         }
 
         /// <summary>What happened; see <see cref="LandingStatus"/> and the status table in <c>Documentation~/landing-predictor.md</c>.</summary>
@@ -41,7 +50,7 @@ namespace Touchdown
         public Vector2 BodyPosition => Result.BodyPosition.ToUnity() - m_CenterOfMassOffset;
 
         /// <summary>Where the body's centre of mass will be at contact (world units): the point the core predicted.</summary>
-        public Vector2 CenterOfMassPosition => Result.BodyPosition.ToUnity();
+        public Vector2 CenterOfMass => Result.BodyPosition.ToUnity();
 
         /// <summary>Seconds from the state the prediction read to the contact (see <see cref="LandingPredictor.TimeToLand"/> for "from now").</summary>
         public float Time => Result.Time;

@@ -88,8 +88,8 @@ namespace Touchdown
         BounceResult PredictBodyBounces(Rigidbody2D body, in LaunchState launch, Vector2 centre, in PredictionSettings settings,
             in BounceSettings bounce, ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
         {
-            m_Context.Begin(PhysicsScene(), m_GroundLayers, m_IncludeTriggers, m_OneWayPlatforms, body, transform, gameObject.layer);
-            if (m_CastShape == CastShape.AttachedColliders)
+            BeginCasts();
+            if (m_Settings.CastShape == CastShape.AttachedColliders)
             {
                 var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre)), m_Context);
                 var motion = caster;

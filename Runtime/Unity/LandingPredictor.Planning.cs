@@ -88,7 +88,8 @@ namespace Touchdown
             {
                 // Once more on its own, so the surface log still maps the contact to its Collider2D and the arc can be drawn.
                 var flown = new LaunchState(launch.Position, plan.Velocity, launch.Gravity, launch.GravityScale, launch.LinearDamping);
-                landing = Run(flown, offset, rotation, centre, arc, out arcCount);
+                var none = new NoExtraAcceleration();
+                landing = Run(flown, ref none, offset, rotation, centre, arc, out arcCount);
             }
             jump = new PlannedJump(plan, landing);
             return jump.IsFound;
@@ -97,8 +98,8 @@ namespace Touchdown
         JumpPlan Plan(in LaunchState launch, NVector2 target, in JumpConstraint constraint, Vector2 centerOfMassOffset, float rotation, Vector2 currentCentre)
         {
             PredictionSettings settings = Settings;
-            m_Context.Begin(PhysicsScene(), m_GroundLayers, m_IncludeTriggers, m_OneWayPlatforms, Body, transform, gameObject.layer);
-            if (m_CastShape == CastShape.AttachedColliders)
+            BeginCasts();
+            if (m_Settings.CastShape == CastShape.AttachedColliders)
             {
                 var caster = new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre));
                 return JumpPlanner.Plan(launch, target, constraint, settings, ref caster);

@@ -84,21 +84,21 @@ namespace Touchdown
             get
             {
                 PredictionSettings settings = PredictionSettings.Default;
-                settings.Model = m_MotionModel;
+                settings.Model = m_Settings.Model;
                 Rigidbody2D body = Body;
                 settings.CollisionDetection = body != null && body.collisionDetectionMode == CollisionDetectionMode2D.Continuous
                     ? CollisionDetection.Continuous
                     : CollisionDetection.Discrete;
                 settings.FixedDeltaTime = Time.fixedDeltaTime;
-                settings.TimeStep = m_TimeStep;
-                settings.MaxSteps = m_MaxSteps;
-                settings.MaxTime = m_MaxTime;
-                settings.ContactOffset = (m_CastShape == CastShape.Ray ? 1f : 2f) * Physics2D.defaultContactOffset;
+                settings.TimeStep = m_Settings.TimeStep;
+                settings.MaxSteps = m_Settings.MaxSteps;
+                settings.MaxTime = m_Settings.MaxTime;
+                settings.ContactOffset = (m_Settings.CastShape == CastShape.Ray ? 1f : 2f) * Physics2D.defaultContactOffset;
                 settings.MaxTranslationSpeed = Physics2D.maxTranslationSpeed;
-                settings.MaxGroundAngle = m_MaxGroundAngle;
-                settings.TerminalSpeed = m_TerminalSpeed > 0f ? m_TerminalSpeed : float.PositiveInfinity;
-                settings.RiseGravityMultiplier = m_RiseGravityMultiplier;
-                settings.FallGravityMultiplier = m_FallGravityMultiplier;
+                settings.MaxGroundAngle = m_Settings.MaxGroundAngle;
+                settings.TerminalSpeed = m_Settings.TerminalSpeed > 0f ? m_Settings.TerminalSpeed : float.PositiveInfinity;
+                settings.RiseGravityMultiplier = m_Settings.RiseGravityMultiplier;
+                settings.FallGravityMultiplier = m_Settings.FallGravityMultiplier;
                 return settings;
             }
         }
@@ -109,34 +109,44 @@ namespace Touchdown
 
         /// <summary>
         /// Predicts the landing of the Rigidbody2D from its physics state now (its centre of mass, linear velocity, gravity scale and
-        /// damping, <c>Physics2D.gravity</c>), updates <see cref="LastPrediction"/> and raises the events. Never throws.
+        /// damping, <c>Physics2D.gravity</c>), updates <see cref="LastPrediction"/> and <see cref="LastPath"/> and raises the events.
+        /// Never throws.
         /// </summary>
         /// <param name="prediction">The result; without a Rigidbody2D its status is <see cref="LandingStatus.InvalidLaunch"/> (or <see cref="LandingStatus.InvalidSettings"/> when the settings are invalid too).</param>
         /// <returns>True when a landing was found (<see cref="LandingStatus.Landed"/>).</returns>
-        public bool TryPredictLanding(out LandingPrediction prediction) => TryPredictLanding(out prediction, null, out _);
+        public bool TryPredictLanding(out LandingPrediction prediction)
+        {
+            var none = new NoExtraAcceleration();
+            return TryPredictLanding(ref none, out prediction);
+        }
 
-        /// <summary>As <see cref="TryPredictLanding(out LandingPrediction)"/>, and writes the predicted path into <paramref name="arc"/>.</summary>
-        /// <param name="prediction">The result.</param>
-        /// <param name="arc">
-        /// Caller-owned buffer for the path of the body's position (z = this transform's z): the start, every step up to the contact,
-        /// then the contact position. May be null. When <paramref name="arcCount"/> equals its length the path may be cut short.
-        /// </param>
-        /// <param name="arcCount">Points written.</param>
+        /// <summary>
+        /// As <see cref="TryPredictLanding(out LandingPrediction)"/>, with your controller's own acceleration added to gravity at
+        /// every fixed step (wind, a jet pack, a gravity zone; <see cref="IAccelerationHook"/>). The hook is a struct passed by
+        /// <c>ref</c> and never boxed; it receives the seconds since the prediction started and the centre of mass's position and
+        /// velocity at the start of each step (world units, the core's vector type). Fixed-step model only: with the analytic or
+        /// paper model the status is <see cref="LandingStatus.InvalidSettings"/>. To predict with a hook every physics step, set
+        /// <see cref="UpdateMode"/> to <see cref="PredictionUpdateMode.Manual"/> and call this from your FixedUpdate.
+        /// </summary>
+        /// <typeparam name="THook">Your acceleration hook, a struct.</typeparam>
+        /// <param name="hook">The hook; the solver may call it once per step searched.</param>
+        /// <param name="prediction">The result, as for the overload without a hook.</param>
         /// <returns>True when a landing was found.</returns>
-        public bool TryPredictLanding(out LandingPrediction prediction, Vector3[] arc, out int arcCount)
+        public bool TryPredictLanding<THook>(ref THook hook, out LandingPrediction prediction) where THook : struct, IAccelerationHook
         {
             Rigidbody2D body = Body;
             if (body == null)
             {
                 prediction = Invalid();
-                arcCount = 0;
+                m_LastPathCount = 0;
             }
             else
             {
                 Vector2 centre = body.worldCenterOfMass;
                 Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
                 LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
-                prediction = Run(launch, centre - body.position, body.rotation, centre, arc, out arcCount);
+                Vector3[] kept = KeptPathBuffer();
+                prediction = Run(launch, ref hook, centre - body.position, body.rotation, centre, kept, out m_LastPathCount);
             }
             Record(prediction);
             return prediction.HasLanded;
@@ -144,7 +154,8 @@ namespace Touchdown
 
         /// <summary>
         /// "Where would I land if I were launched from here with this velocity?" Uses the body's gravity scale and damping (or plain
-        /// gravity without a Rigidbody2D) and the current physics settings; changes neither <see cref="LastPrediction"/> nor the events.
+        /// gravity without a Rigidbody2D) and the current physics settings; changes neither <see cref="LastPrediction"/>,
+        /// <see cref="LastPath"/> nor the events.
         /// </summary>
         /// <param name="launchPosition">Where the body's position (<c>Rigidbody2D.position</c>, or the transform's without a body) starts (world units).</param>
         /// <param name="launchVelocity">Launch velocity (world units per second).</param>
@@ -156,11 +167,33 @@ namespace Touchdown
         /// <summary>As <see cref="TryPredictLanding(Vector2, Vector2, out LandingPrediction)"/>, and writes the path into <paramref name="arc"/>.</summary>
         /// <param name="launchPosition">Where the body's position starts (world units).</param>
         /// <param name="launchVelocity">Launch velocity (world units per second).</param>
-        /// <param name="prediction">The result.</param>
-        /// <param name="arc">Caller-owned buffer for the path of the body's position (see the other arc overload). May be null.</param>
+        /// <param name="prediction">The result; <see cref="LandingPrediction.PathTruncated"/> tells whether <paramref name="arc"/> was too short for the whole path.</param>
+        /// <param name="arc">
+        /// Caller-owned buffer for the path of the body's position (z = this transform's z): the start, every step up to the contact,
+        /// then the contact position. May be null.
+        /// </param>
         /// <param name="arcCount">Points written.</param>
         /// <returns>True when a landing was found.</returns>
         public bool TryPredictLanding(Vector2 launchPosition, Vector2 launchVelocity, out LandingPrediction prediction, Vector3[] arc, out int arcCount)
+        {
+            var none = new NoExtraAcceleration();
+            return TryPredictLanding(launchPosition, launchVelocity, ref none, out prediction, arc, out arcCount);
+        }
+
+        /// <summary>
+        /// As <see cref="TryPredictLanding(Vector2, Vector2, out LandingPrediction, Vector3[], out int)"/>, with your controller's own
+        /// acceleration (see <see cref="TryPredictLanding{THook}(ref THook, out LandingPrediction)"/>): an aimed jump through wind.
+        /// </summary>
+        /// <typeparam name="THook">Your acceleration hook, a struct.</typeparam>
+        /// <param name="launchPosition">Where the body's position starts (world units).</param>
+        /// <param name="launchVelocity">Launch velocity (world units per second).</param>
+        /// <param name="hook">The hook; the solver may call it once per step searched.</param>
+        /// <param name="prediction">The result.</param>
+        /// <param name="arc">Caller-owned buffer for the path of the body's position; may be null.</param>
+        /// <param name="arcCount">Points written.</param>
+        /// <returns>True when a landing was found.</returns>
+        public bool TryPredictLanding<THook>(Vector2 launchPosition, Vector2 launchVelocity, ref THook hook, out LandingPrediction prediction,
+            Vector3[] arc, out int arcCount) where THook : struct, IAccelerationHook
         {
             Rigidbody2D body = Body;
             if (body != null)
@@ -168,12 +201,12 @@ namespace Touchdown
                 Vector2 centre = body.worldCenterOfMass;
                 Vector2 offset = centre - body.position;
                 LaunchState launch = LaunchFor(body, launchPosition + offset, launchVelocity, false);
-                prediction = Run(launch, offset, body.rotation, centre, arc, out arcCount);
+                prediction = Run(launch, ref hook, offset, body.rotation, centre, arc, out arcCount);
             }
             else
             {
                 var launch = new LaunchState(launchPosition.ToNumerics(), launchVelocity.ToNumerics(), Physics2D.gravity.ToNumerics());
-                prediction = Run(launch, Vector2.zero, transform.eulerAngles.z, transform.position, arc, out arcCount);
+                prediction = Run(launch, ref hook, Vector2.zero, transform.eulerAngles.z, transform.position, arc, out arcCount);
             }
             return prediction.HasLanded;
         }
@@ -188,26 +221,27 @@ namespace Touchdown
             return new LaunchState(centre.ToNumerics(), velocity.ToNumerics(), Physics2D.gravity.ToNumerics(), body.gravityScale, damping);
         }
 
-        LandingPrediction Run(in LaunchState launch, Vector2 centerOfMassOffset, float rotation, Vector2 currentCentre,
-            Vector3[] arc, out int arcCount)
+        LandingPrediction Run<THook>(in LaunchState launch, ref THook hook, Vector2 centerOfMassOffset, float rotation, Vector2 currentCentre,
+            Vector3[] arc, out int arcCount) where THook : struct, IAccelerationHook
         {
             PredictionSettings settings = Settings;
-            m_Context.Begin(PhysicsScene(), m_GroundLayers, m_IncludeTriggers, m_OneWayPlatforms, Body, transform, gameObject.layer);
+            BeginCasts();
             Span<NVector2> path = PathBuffer(arc);
             LandingResult result;
             int count;
-            if (m_CastShape == CastShape.AttachedColliders)
+            bool truncated;
+            if (m_Settings.CastShape == CastShape.AttachedColliders)
             {
                 var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre)), m_Context);
-                result = LandingSolver.Predict(launch, settings, ref caster, path, out count, out _);
+                result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out count, out truncated);
             }
             else
             {
                 var caster = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centerOfMassOffset, rotation)), m_Context);
-                result = LandingSolver.Predict(launch, settings, ref caster, path, out count, out _);
+                result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out count, out truncated);
             }
             arcCount = CopyArc(path, count, arc, centerOfMassOffset);
-            return new LandingPrediction(result, m_Context.FindCollider(result.SurfaceId), centerOfMassOffset);
+            return new LandingPrediction(result, m_Context.FindCollider(result.SurfaceId), centerOfMassOffset, truncated);
         }
 
         // Without a body there is no launch state: the core's own validation turns a NaN launch into InvalidLaunch, casting nothing.
@@ -216,12 +250,13 @@ namespace Touchdown
             var nan = new NVector2(float.NaN, float.NaN);
             var launch = new LaunchState(nan, nan, nan);
             var caster = new PhysicsShapeCaster(null, ProbeShape2D.Ray(Vector2.zero));
-            return new LandingPrediction(LandingSolver.Predict(launch, Settings, ref caster), null, Vector2.zero);
+            return new LandingPrediction(LandingSolver.Predict(launch, Settings, ref caster), null, Vector2.zero, false);
         }
 
         void Record(in LandingPrediction prediction)
         {
             m_LastPrediction = prediction;
+            m_LastPathFixedTime = Time.fixedTimeAsDouble;
             // Inside FixedUpdate the body is still at the state before this step; afterwards it is one step past the last FixedUpdate.
             m_LastStateTime = Time.inFixedTimeStep ? Time.fixedTimeAsDouble : Time.fixedTimeAsDouble + Time.fixedDeltaTime;
             if (prediction.Status == LandingStatus.StartedInside)
@@ -231,10 +266,10 @@ namespace Touchdown
             }
             if (prediction.Status != LandingStatus.Landed)
                 return;
-            if (prediction.Time > m_ImminentLeadTime + ImminentRearmMargin)
+            if (prediction.Time > m_Settings.ImminentLeadTime + ImminentRearmMargin)
                 m_ImminentArmed = true;
             LandingPredicted?.Invoke(prediction);
-            if (m_ImminentArmed && prediction.Time <= m_ImminentLeadTime)
+            if (m_ImminentArmed && prediction.Time <= m_Settings.ImminentLeadTime)
             {
                 m_ImminentArmed = false;
                 LandingImminent?.Invoke(prediction);

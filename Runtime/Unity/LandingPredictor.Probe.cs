@@ -25,21 +25,25 @@ namespace Touchdown
             }
         }
 
+        // Opens the surface log of one prediction: the body's physics scene, layers, trigger and one-way rules, own colliders.
+        void BeginCasts() =>
+            m_Context.Begin(PhysicsScene(), m_Settings.GroundLayers, m_Settings.IncludeTriggers, m_Settings.OneWayPlatforms, Body, transform, gameObject.layer);
+
         // The serialized primitive, its offset turned with the body and measured from the centre of mass; round shapes without
         // the skin that Settings adds to the contact skin instead (ProbeShape2D.WithoutSkin).
         ProbeShape2D PrimitiveShape(Vector2 centerOfMassOffset, float rotation)
         {
             double radians = rotation * (Math.PI / 180.0);
             double cos = Math.Cos(radians), sin = Math.Sin(radians);
-            Vector2 turned = new Vector2((float)(m_ProbeOffset.x * cos - m_ProbeOffset.y * sin), (float)(m_ProbeOffset.x * sin + m_ProbeOffset.y * cos));
+            Vector2 turned = new Vector2((float)(m_Settings.ProbeOffset.x * cos - m_Settings.ProbeOffset.y * sin), (float)(m_Settings.ProbeOffset.x * sin + m_Settings.ProbeOffset.y * cos));
             Vector2 offset = turned - centerOfMassOffset;
             float skin = Physics2D.defaultContactOffset;
-            switch (m_CastShape)
+            switch (m_Settings.CastShape)
             {
                 case CastShape.Ray: return ProbeShape2D.Ray(offset);
-                case CastShape.Circle: return ProbeShape2D.Circle(offset, m_ProbeRadius).WithoutSkin(skin);
-                case CastShape.Capsule: return ProbeShape2D.Capsule(offset, m_ProbeSize, m_CapsuleDirection, rotation).WithoutSkin(skin);
-                case CastShape.Box: return ProbeShape2D.Box(offset, m_ProbeSize, rotation);
+                case CastShape.Circle: return ProbeShape2D.Circle(offset, m_Settings.ProbeRadius).WithoutSkin(skin);
+                case CastShape.Capsule: return ProbeShape2D.Capsule(offset, m_Settings.ProbeSize, m_Settings.CapsuleDirection, rotation).WithoutSkin(skin);
+                case CastShape.Box: return ProbeShape2D.Box(offset, m_Settings.ProbeSize, rotation);
                 default: return ProbeShape2D.Circle(offset, 0f); // an undefined value: invalid on purpose, so the probe is unsupported
             }
         }

@@ -2,62 +2,63 @@ using UnityEngine;
 
 namespace Touchdown
 {
-    // Script access to the serialized settings. Setters never throw: values are clamped exactly as the inspector clamps them.
+    // Script access to the serialized settings (PredictorSettings). Setters never throw: values are clamped exactly as the inspector
+    // clamps them, and a change retires the kept path (LastPath) of the old settings.
     public sealed partial class LandingPredictor
     {
         /// <summary>How the path is generated (default <see cref="MotionModel.FixedStep"/>, matching Unity physics).</summary>
-        public MotionModel Model { get => m_MotionModel; set => m_MotionModel = value; }
+        public MotionModel Model { get => m_Settings.Model; set { m_Settings.Model = value; ClampSerializedValues(); } }
 
         /// <summary>Sampling step of the analytic and paper models (seconds, [<see cref="PredictionLimits.MinTimeStep"/>, <see cref="PredictionLimits.MaxTimeStep"/>]). The fixed-step model uses <c>Time.fixedDeltaTime</c>.</summary>
-        public float TimeStep { get => m_TimeStep; set { m_TimeStep = value; ClampSerializedValues(); } }
+        public float TimeStep { get => m_Settings.TimeStep; set { m_Settings.TimeStep = value; ClampSerializedValues(); } }
 
         /// <summary>Most steps searched, [<see cref="PredictionLimits.MinSteps"/>, <see cref="PredictionLimits.MaxSteps"/>].</summary>
-        public int MaxSteps { get => m_MaxSteps; set { m_MaxSteps = value; ClampSerializedValues(); } }
+        public int MaxSteps { get => m_Settings.MaxSteps; set { m_Settings.MaxSteps = value; ClampSerializedValues(); } }
 
         /// <summary>Longest flight searched (seconds, up to <see cref="PredictionLimits.MaxPredictionTime"/>).</summary>
-        public float MaxTime { get => m_MaxTime; set { m_MaxTime = value; ClampSerializedValues(); } }
+        public float MaxTime { get => m_Settings.MaxTime; set { m_Settings.MaxTime = value; ClampSerializedValues(); } }
 
         /// <summary>Largest fall speed along gravity (world units per second); 0 means none.</summary>
-        public float TerminalSpeed { get => m_TerminalSpeed; set { m_TerminalSpeed = value; ClampSerializedValues(); } }
+        public float TerminalSpeed { get => m_Settings.TerminalSpeed; set { m_Settings.TerminalSpeed = value; ClampSerializedValues(); } }
 
         /// <summary>Gravity multiplier while rising, [0, <see cref="PredictionLimits.MaxGravityMultiplier"/>].</summary>
-        public float RiseGravityMultiplier { get => m_RiseGravityMultiplier; set { m_RiseGravityMultiplier = value; ClampSerializedValues(); } }
+        public float RiseGravityMultiplier { get => m_Settings.RiseGravityMultiplier; set { m_Settings.RiseGravityMultiplier = value; ClampSerializedValues(); } }
 
         /// <summary>Gravity multiplier while falling, [0, <see cref="PredictionLimits.MaxGravityMultiplier"/>].</summary>
-        public float FallGravityMultiplier { get => m_FallGravityMultiplier; set { m_FallGravityMultiplier = value; ClampSerializedValues(); } }
+        public float FallGravityMultiplier { get => m_Settings.FallGravityMultiplier; set { m_Settings.FallGravityMultiplier = value; ClampSerializedValues(); } }
 
         /// <summary>Layers the body can land on (default: all but Ignore Raycast).</summary>
-        public LayerMask GroundLayers { get => m_GroundLayers; set => m_GroundLayers = value; }
+        public LayerMask GroundLayers { get => m_Settings.GroundLayers; set { m_Settings.GroundLayers = value; ClampSerializedValues(); } }
 
         /// <summary>What is swept along the path (default <see cref="Touchdown.CastShape.AttachedColliders"/>).</summary>
-        public CastShape CastShape { get => m_CastShape; set => m_CastShape = value; }
+        public CastShape CastShape { get => m_Settings.CastShape; set { m_Settings.CastShape = value; ClampSerializedValues(); } }
 
         /// <summary>Ray origin or shape centre relative to the body's position (world units, rotated with the body).</summary>
-        public Vector2 ProbeOffset { get => m_ProbeOffset; set { m_ProbeOffset = value; ClampSerializedValues(); } }
+        public Vector2 ProbeOffset { get => m_Settings.ProbeOffset; set { m_Settings.ProbeOffset = value; ClampSerializedValues(); } }
 
         /// <summary>Circle radius (world units); 0 makes the circle probe unsupported.</summary>
-        public float ProbeRadius { get => m_ProbeRadius; set { m_ProbeRadius = value; ClampSerializedValues(); } }
+        public float ProbeRadius { get => m_Settings.ProbeRadius; set { m_Settings.ProbeRadius = value; ClampSerializedValues(); } }
 
         /// <summary>Capsule or box size (total width and height, world units); a zero side makes the probe unsupported.</summary>
-        public Vector2 ProbeSize { get => m_ProbeSize; set { m_ProbeSize = value; ClampSerializedValues(); } }
+        public Vector2 ProbeSize { get => m_Settings.ProbeSize; set { m_Settings.ProbeSize = value; ClampSerializedValues(); } }
 
         /// <summary>Capsule axis.</summary>
-        public CapsuleDirection2D CapsuleDirection { get => m_CapsuleDirection; set => m_CapsuleDirection = value; }
+        public CapsuleDirection2D CapsuleDirection { get => m_Settings.CapsuleDirection; set { m_Settings.CapsuleDirection = value; ClampSerializedValues(); } }
 
         /// <summary>Steepest surface counted as ground (degrees from up, [0, <see cref="PredictionLimits.MaxGroundAngle"/>]).</summary>
-        public float MaxGroundAngle { get => m_MaxGroundAngle; set { m_MaxGroundAngle = value; ClampSerializedValues(); } }
+        public float MaxGroundAngle { get => m_Settings.MaxGroundAngle; set { m_Settings.MaxGroundAngle = value; ClampSerializedValues(); } }
 
         /// <summary>True to land on trigger colliders too (default false).</summary>
-        public bool IncludeTriggers { get => m_IncludeTriggers; set => m_IncludeTriggers = value; }
+        public bool IncludeTriggers { get => m_Settings.IncludeTriggers; set { m_Settings.IncludeTriggers = value; ClampSerializedValues(); } }
 
         /// <summary>True to pass one-way PlatformEffector2D surfaces from their open side, as physics does (default true).</summary>
-        public bool OneWayPlatforms { get => m_OneWayPlatforms; set => m_OneWayPlatforms = value; }
+        public bool OneWayPlatforms { get => m_Settings.OneWayPlatforms; set { m_Settings.OneWayPlatforms = value; ClampSerializedValues(); } }
 
         /// <summary>When the component refreshes <see cref="LastPrediction"/> on its own.</summary>
-        public PredictionUpdateMode UpdateMode { get => m_UpdateMode; set => m_UpdateMode = value; }
+        public PredictionUpdateMode UpdateMode { get => m_Settings.UpdateMode; set { m_Settings.UpdateMode = value; ClampSerializedValues(); } }
 
         /// <summary><see cref="LandingImminent"/> fires once per flight when the time to land drops to this (seconds, ≥ 0).</summary>
-        public float ImminentLeadTime { get => m_ImminentLeadTime; set { m_ImminentLeadTime = value; ClampSerializedValues(); } }
+        public float ImminentLeadTime { get => m_Settings.ImminentLeadTime; set { m_Settings.ImminentLeadTime = value; ClampSerializedValues(); } }
 
         /// <summary>The launch velocity (world units per second) the Editor gizmo previews while the body is not moving; nothing at runtime reads it.</summary>
         public Vector2 PreviewLaunchVelocity { get => m_PreviewLaunchVelocity; set => m_PreviewLaunchVelocity = value; }

@@ -8,7 +8,7 @@ namespace Touchdown
     /// and every earlier version has only the old names). <c>UNITY_6000_0_OR_NEWER</c> cannot tell 6000.0.0–6000.0.10 apart, so the asmdef defines
     /// <c>TOUCHDOWN_LINEAR_VELOCITY</c> through <c>versionDefines</c> for Unity ≥ 6000.0.11. Samples and tests use these too.
     /// </summary>
-    public static class Rigidbody2DCompat
+    internal static class Rigidbody2DCompat
     {
         /// <summary>The body's linear velocity (world units per second).</summary>
         /// <param name="body">A live Rigidbody2D (not null; Unity throws for a destroyed one).</param>

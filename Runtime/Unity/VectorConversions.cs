@@ -6,7 +6,7 @@ namespace Touchdown
     /// The one place where the core's <see cref="System.Numerics.Vector2"/> meets <see cref="UnityEngine.Vector2"/>.
     /// Both are two packed floats; the conversion copies the components and never allocates.
     /// </summary>
-    public static class VectorConversions
+    internal static class VectorConversions
     {
         /// <summary>Unity vector to the core's vector type.</summary>
         /// <param name="value">Any value; NaN and infinities are copied as they are.</param>

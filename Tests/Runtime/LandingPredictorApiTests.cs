@@ -56,19 +56,21 @@ namespace Touchdown.Tests
         }
 
         [Test]
-        public void ArcBuffer_DropOntoGround_EndsAtTheLandingPosition()
+        public void LastPath_DropOntoGround_EndsAtTheLandingPosition()
         {
             CreateBox("Ground", new Vector2(0f, -0.5f), new Vector2(20f, 1f));
             LandingPredictor predictor = CreateBody("Body", new Vector2(0f, 3f), new Vector2(2f, 0f));
             AddCircle(predictor, 0.5f);
             Sync();
-            var arc = new Vector3[256];
 
-            predictor.TryPredictLanding(out LandingPrediction prediction, arc, out int count);
+            predictor.TryPredictLanding(out LandingPrediction prediction);
 
-            Assert.That(count, Is.GreaterThan(2).And.LessThan(arc.Length), $"status {prediction.Status}");
-            Assert.That(arc[0].y, Is.EqualTo(3f).Within(1e-4f), "starts at the body");
-            Vector2 last = arc[count - 1];
+            Vector3[] path = predictor.LastPath.ToArray();
+            // Fall from 3 to the ground at 0.5 (circle radius): about √(2·2.5/9.81) ≈ 0.71 s, some 36 steps of 0.02 s.
+            Assert.That(path.Length, Is.InRange(30, 45), $"status {prediction.Status}");
+            Assert.That(prediction.PathTruncated, Is.False);
+            Assert.That(path[0].y, Is.EqualTo(3f).Within(1e-4f), "starts at the body");
+            Vector2 last = path[path.Length - 1];
             Assert.That((last - prediction.BodyPosition).magnitude, Is.LessThan(1e-4f), "ends where the body lands");
         }
 
@@ -102,9 +104,11 @@ namespace Touchdown.Tests
             AddCircle(predictor, 0.5f);
             var arc = new Vector3[128];
             Sync();
-            predictor.TryPredictLanding(out _, arc, out _);
+            predictor.TryPredictLanding(out _);
+            predictor.TryPredictLanding(predictor.Body.position, new Vector2(1f, 2f), out _, arc, out _);
 
-            Assert.That(() => { predictor.TryPredictLanding(out _, arc, out _); }, Is.Not.AllocatingGCMemory());
+            Assert.That(() => { predictor.TryPredictLanding(out _); }, Is.Not.AllocatingGCMemory());
+            Assert.That(() => { predictor.TryPredictLanding(predictor.Body.position, new Vector2(1f, 2f), out _, arc, out _); }, Is.Not.AllocatingGCMemory());
         }
 
         [UnityTest]

@@ -150,6 +150,7 @@ namespace UnityTwin
 
         static void BeforeQuery()
         {
+            PhysicsCallCounter.Queries++;
             if (Physics2D.s_AutoSyncTransforms)
                 PhysicsBridge.SyncTransforms();
         }

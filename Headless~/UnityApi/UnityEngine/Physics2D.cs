@@ -31,7 +31,11 @@ namespace UnityEngine
         public static bool autoSyncTransforms { get => s_AutoSyncTransforms; set => s_AutoSyncTransforms = value; }
         public static SimulationMode2D simulationMode { get => s_SimulationMode; set => s_SimulationMode = value; }
         public static PhysicsScene2D defaultPhysicsScene => new PhysicsScene2D { m_Handle = 1 };
-        public static void SyncTransforms() => UnityTwin.PhysicsBridge.SyncTransforms();
+        public static void SyncTransforms()
+        {
+            UnityTwin.PhysicsCallCounter.SyncTransforms++;
+            UnityTwin.PhysicsBridge.SyncTransforms();
+        }
 #if UNITYAPI_6000
         public static bool Simulate(float deltaTime) => defaultPhysicsScene.Simulate(deltaTime);
         public static bool Simulate(float deltaTime, int simulationLayers = AllLayers) => defaultPhysicsScene.Simulate(deltaTime, simulationLayers);

@@ -9,7 +9,7 @@ namespace Touchdown
     /// and the earliest hit wins. Conservative sweeps grow by |u|·Δt and report fraction 0. Rotation is not followed.
     /// </summary>
     /// <typeparam name="TInner">The Physics2D caster over the same <see cref="PhysicsCastContext"/>.</typeparam>
-    public struct MovingPlatformCaster<TInner> : ISegmentCaster, ISurfaceMotion
+    internal struct MovingPlatformCaster<TInner> : ISegmentCaster, ISurfaceMotion
         where TInner : ISegmentCaster
     {
         TInner m_Inner;

@@ -4,7 +4,7 @@ namespace Touchdown
 {
     // Moving platforms: which colliders move and how fast, for the sweeps of MovingPlatformCaster. A static sweep skips them
     // (they are cast in their own frames instead); a mover sweep sees only that mover's colliders.
-    public sealed partial class PhysicsCastContext
+    internal sealed partial class PhysicsCastContext
     {
         /// <summary>Most movers one prediction follows; later ones are cast where they are.</summary>
         public const int MaxMovers = 8;

@@ -15,7 +15,7 @@ namespace Touchdown
     /// surfaces the probe starts inside but is leaving; a conservative sweep reports any other hit. The fraction is
     /// <c>hit.distance / segment length</c>; the body position at contact comes from <c>hit.centroid</c>.
     /// </remarks>
-    public sealed partial class PhysicsCastContext
+    internal sealed partial class PhysicsCastContext
     {
         /// <summary>Default size of the hit buffer: the most colliders one query can report.</summary>
         public const int DefaultHitCapacity = 16;

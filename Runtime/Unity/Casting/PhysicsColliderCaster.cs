@@ -11,7 +11,7 @@ namespace Touchdown
     /// versions. Limits: Polygon, Edge, Composite and custom colliders are not supported (the probe reports unsupported, never a wrong
     /// answer), a box's edge radius is treated as a larger square-cornered box, and the body's rotation is held at its launch value.
     /// </remarks>
-    public readonly struct PhysicsColliderCaster : ISegmentCaster
+    internal readonly struct PhysicsColliderCaster : ISegmentCaster
     {
         readonly PhysicsCastContext m_Context;
         readonly ProbeShape2D[] m_Shapes;

@@ -5,7 +5,7 @@ namespace Touchdown
     /// <c>LandingSolver.Predict(launch, settings, ref caster)</c>. A struct consumed through a generic constraint, so it is never boxed;
     /// every cast reuses the context's buffer and allocates nothing. See <see cref="PhysicsCastContext"/> for the hit rules.
     /// </summary>
-    public readonly struct PhysicsShapeCaster : ISegmentCaster
+    internal readonly struct PhysicsShapeCaster : ISegmentCaster
     {
         readonly PhysicsCastContext m_Context;
         readonly ProbeShape2D m_Shape;

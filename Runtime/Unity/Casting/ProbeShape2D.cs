@@ -10,7 +10,7 @@ namespace Touchdown
     /// Factories never throw; an unusable shape reports <see cref="IsValid"/> false and the prediction returns
     /// <see cref="LandingStatus.UnsupportedProbe"/>.
     /// </summary>
-    public readonly struct ProbeShape2D
+    internal readonly struct ProbeShape2D
     {
         /// <summary>Which primitive; never <see cref="CastShape.AttachedColliders"/>.</summary>
         public readonly CastShape Kind;

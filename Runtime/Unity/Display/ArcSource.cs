@@ -1,7 +1,7 @@
 namespace Touchdown
 {
     /// <summary>Which flight a <see cref="LandingArcRenderer"/> shows.</summary>
-    public enum ArcSource
+    internal enum ArcSource
     {
         /// <summary>The body's present flight: from the Rigidbody2D's position and velocity now. Nothing is shown without a non-static Rigidbody2D. The default.</summary>
         CurrentMotion = 0,

@@ -10,8 +10,11 @@ namespace Touchdown
     /// landing marker to the contact point, its up axis along the surface normal. With <see cref="Bounces"/> above 0 the line
     /// follows the body through up to that many bounces after the first contact (<see cref="LandingPredictor.PredictBounces(Vector2, Vector2, Span{BounceContact}, int, Vector3[], out int)"/>,
     /// keeping every contact when thinning) and the marker goes to the last contact. Refreshes every LateUpdate (after your Update
-    /// sets <see cref="LaunchVelocity"/>) with hypothetical-launch predictions, so it never raises the predictor's events nor
-    /// replaces its <see cref="LandingPredictor.LastPrediction"/>. Allocates only when a buffer size changes; never throws.
+    /// sets <see cref="LaunchVelocity"/>). Showing the body's current flight without bounces it predicts nothing when the predictor
+    /// has predicted in this physics step (its FixedUpdate in <see cref="PredictionUpdateMode.EveryFixedUpdate"/>, or your call):
+    /// it draws <see cref="LandingPredictor.LastPath"/> of <see cref="LandingPredictor.LastPrediction"/>. Otherwise it predicts a
+    /// hypothetical launch, which never raises the predictor's events nor replaces its <see cref="LandingPredictor.LastPrediction"/>.
+    /// Allocates only when a buffer size changes; never throws.
     /// </summary>
     [AddComponentMenu("Touchdown/Landing Arc Renderer")]
     [RequireComponent(typeof(LineRenderer))]
@@ -23,7 +26,7 @@ namespace Touchdown
         public const int MinPoints = 2;
 
         /// <summary>Most points a buffer may hold; larger values are clamped.</summary>
-        public const int MaxPoints = 8192;
+        public const int MaxPoints = LandingPredictor.MaxPathPoints;
 
         [SerializeField, Tooltip("The predictor whose arc is shown. Reset looks for one on this GameObject and its parents.")]
         LandingPredictor m_Predictor;
@@ -67,10 +70,14 @@ namespace Touchdown
         /// <summary>The predictor whose arc is shown; null shows nothing.</summary>
         public LandingPredictor Predictor { get => m_Predictor; set => m_Predictor = value; }
 
-        /// <summary>Which flight is shown.</summary>
-        public ArcSource Source { get => m_Source; set => m_Source = value; }
+        /// <summary>
+        /// Which flight is shown. False (the default): the body's present flight, from the Rigidbody2D's position and velocity now;
+        /// nothing is shown without a non-static Rigidbody2D. True: a launch that has not happened, from the body's position (the
+        /// transform's without a Rigidbody2D) with <see cref="LaunchVelocity"/>, which your aiming code sets each frame (a jump preview).
+        /// </summary>
+        public bool AimedLaunch { get => m_Source == ArcSource.AimedLaunch; set => m_Source = value ? ArcSource.AimedLaunch : ArcSource.CurrentMotion; }
 
-        /// <summary>Launch velocity used by <see cref="ArcSource.AimedLaunch"/> (world units per second). Non-finite values give an invalid prediction and hide the arc.</summary>
+        /// <summary>Launch velocity shown with <see cref="AimedLaunch"/> (world units per second). Non-finite values give an invalid prediction and hide the arc.</summary>
         public Vector2 LaunchVelocity { get => m_LaunchVelocity; set => m_LaunchVelocity = value; }
 
         /// <summary>Optional transform moved to the contact point; deactivated while there is no contact (unless it holds this component).</summary>
@@ -133,7 +140,7 @@ namespace Touchdown
 
         /// <summary>
         /// Predicts now and updates the line and the marker (LateUpdate calls it; call it yourself after changing the aim
-        /// mid-frame). Shows nothing without a predictor or, for <see cref="ArcSource.CurrentMotion"/>, without a moving body.
+        /// mid-frame). Shows nothing without a predictor or, showing the current flight (<see cref="AimedLaunch"/> false), without a moving body.
         /// </summary>
         /// <returns>True when a landing was found (the marker is then at <see cref="LandingPrediction.Point"/>, of the last contact through bounces).</returns>
         public bool Refresh()
@@ -186,6 +193,16 @@ namespace Touchdown
                 velocity = body.GetLinearVelocity();
             }
             m_BounceResult = default;
+            if (m_Bounces == 0 && m_Source != ArcSource.AimedLaunch && Application.isPlaying && predictor.HasCurrentPath)
+            {
+                // The predictor's own prediction of this physics step: drawn as it is, without predicting again.
+                ReadOnlySpan<Vector3> kept = predictor.LastPath;
+                count = Math.Min(kept.Length, m_Path.Length);
+                kept.Slice(0, count).CopyTo(m_Path);
+                m_Prediction = predictor.LastPrediction;
+                m_LastContact = m_Prediction;
+                return true;
+            }
             if (m_Bounces > 0)
             {
                 m_BounceResult = predictor.PredictBounces(position, velocity, m_Contacts, m_Bounces + 1, m_Path, out count);
