@@ -51,5 +51,20 @@ namespace Touchdown
 
         /// <summary>Runs of the motion model during the search (no physics queries); see <see cref="JumpPlan.Iterations"/>.</summary>
         public int Iterations => Plan.Iterations;
+
+        /// <summary>
+        /// Launches <paramref name="body"/> on the plan: sets its linear velocity to <see cref="Velocity"/> (<c>linearVelocity</c>
+        /// from Unity 6000.0.11, <c>velocity</c> before) when the plan <see cref="IsFound"/>; otherwise, or with a null body,
+        /// does nothing. Never throws for a destroyed body.
+        /// </summary>
+        /// <param name="body">The Rigidbody2D the plan was made for.</param>
+        /// <returns>True when the velocity was set.</returns>
+        public bool ApplyTo(Rigidbody2D body)
+        {
+            if (!IsFound || body == null)
+                return false;
+            body.SetLinearVelocity(Velocity);
+            return true;
+        }
     }
 }

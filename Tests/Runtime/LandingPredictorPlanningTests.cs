@@ -34,7 +34,8 @@ namespace Touchdown.Tests
             Assert.That(jump.Collider, Is.SameAs(ledge));
             Assert.That(jump.Velocity.magnitude, Is.EqualTo(10f).Within(1e-3f));
             Rigidbody2D body = predictor.Body;
-            body.SetLinearVelocity(jump.Velocity);
+            Assert.That(jump.ApplyTo(body), Is.True);
+            Assert.That(body.GetLinearVelocity(), Is.EqualTo(jump.Velocity), "ApplyTo launches the body on the plan");
             // Discrete collision: the step that registers the contact (IsTouching after it) collides at the pose the step
             // before left, which is the planned landing pose; its contact point is then reported at the poses after the step.
             Vector2 collided = body.position, after = collided;
@@ -71,6 +72,8 @@ namespace Touchdown.Tests
             Assert.That(found, Is.False);
             Assert.That(jump.Status, Is.EqualTo(JumpPlanStatus.Blocked));
             Assert.That(jump.Collider, Is.SameAs(wall));
+            Assert.That(jump.ApplyTo(predictor.Body), Is.False, "a blocked plan launches nothing");
+            Assert.That(predictor.Body.GetLinearVelocity(), Is.EqualTo(Vector2.zero));
         }
 
         [Test]

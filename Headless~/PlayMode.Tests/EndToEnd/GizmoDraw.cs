@@ -9,7 +9,14 @@ namespace Touchdown.Tests.Headless
     public static class GizmoDraw
     {
         /// <summary>The draw calls the gizmo makes for <paramref name="predictor"/>, selected.</summary>
-        public static List<DrawCall> Selected(LandingPredictor predictor)
+        public static List<DrawCall> Selected(LandingPredictor predictor) =>
+            Draw(predictor, UnityEditor.GizmoType.Selected | UnityEditor.GizmoType.Active);
+
+        /// <summary>The draw calls the gizmo makes for <paramref name="predictor"/>, not selected.</summary>
+        public static List<DrawCall> Unselected(LandingPredictor predictor) =>
+            Draw(predictor, UnityEditor.GizmoType.NonSelected);
+
+        static List<DrawCall> Draw(LandingPredictor predictor, UnityEditor.GizmoType gizmoType)
         {
             System.Type gizmo = Assembly.Load("Touchdown.Editor").GetType("Touchdown.Editor.LandingPredictorGizmo", true);
             MethodInfo method = null;
@@ -18,7 +25,7 @@ namespace Touchdown.Tests.Headless
                 if (m.GetCustomAttributes(typeof(UnityEditor.DrawGizmo), false).Length > 0)
                     method = m;
             }
-            return EditorCalls.DrawGizmo(method, predictor, (int)(UnityEditor.GizmoType.Selected | UnityEditor.GizmoType.Active));
+            return EditorCalls.DrawGizmo(method, predictor, (int)gizmoType);
         }
     }
 }

@@ -16,7 +16,7 @@ public sealed class LedgeJumper : MonoBehaviour
             // Blocked: jump.Collider is in the way (jump.Landing.Point says where). Unreachable: too far for this speed.
             return false;
         }
-        m_Body.SetLinearVelocity(jump.Velocity);      // Touchdown's shim: linearVelocity in Unity 6, velocity in 2022.3
+        jump.ApplyTo(m_Body);                          // sets linearVelocity (velocity before Unity 6000.0.11)
         return true;                                  // it touches ledgePoint after jump.FlightTime seconds
     }
 }
