@@ -7,7 +7,7 @@ namespace Touchdown.Display
     /// Channels are 0–1 floats as authored in a colour picker (gamma space, like UnityEngine.Color from a ColorField); the constructor clamps them and turns NaN into 0.
     /// A readonly value: nothing here allocates except <see cref="ToHex"/>, which builds a string for saving preferences.
     /// </summary>
-    public readonly struct DisplayColor : IEquatable<DisplayColor>
+    internal readonly struct DisplayColor : IEquatable<DisplayColor>
     {
         /// <summary>Red, [0, 1].</summary>
         public readonly float R;

@@ -9,7 +9,7 @@ namespace Touchdown.Display
     /// A hash table with short linear probing; when a probe run is full the entry at its start is replaced.
     /// Not thread-safe; one per drawing context.
     /// </summary>
-    public sealed class LabelCache
+    internal sealed class LabelCache
     {
         /// <summary>Entries of a cache made with the parameterless constructor: every countdown text of flights up to ~20 s.</summary>
         public const int DefaultCapacity = 4096;

@@ -8,7 +8,7 @@ namespace Touchdown.Display
     /// 10.00 s" when the window was searched in vain, and a short reason when the prediction could not run.
     /// Seconds are shown with two decimals, rounded half away from zero. <see cref="LabelCache"/> turns the text into strings only when it changes.
     /// </summary>
-    public static class LandingLabel
+    internal static class LandingLabel
     {
         /// <summary>Longest text <see cref="Format"/> writes; a buffer this long never truncates.</summary>
         public const int MaxLength = 48;

@@ -7,7 +7,7 @@ namespace Touchdown.Display
     /// The arithmetic behind the inspector's setup warnings, engine-free so it can be tested: a sampling step far from the physics
     /// step, a ground mask that holds the body's own layer, a probe that sticks out of the body's colliders. No allocation, no exceptions.
     /// </summary>
-    public static class SetupChecks
+    internal static class SetupChecks
     {
         /// <summary>Relative difference between a closed-form model's step and <c>Time.fixedDeltaTime</c> above which the inspector warns (25 %).</summary>
         public const float StepMismatchTolerance = 0.25f;

@@ -5,7 +5,7 @@ namespace Touchdown.Display
     /// hold one (Preferences ▸ Touchdown); <see cref="Default"/> uses the colour-blind-safe Okabe–Ito hues, lightened for the
     /// dark Scene view.
     /// </summary>
-    public struct ArcPalette
+    internal struct ArcPalette
     {
         /// <summary>Strips a no-landing arc is cut into so it can fade toward its end (one line strip per colour).</summary>
         public const int FadeChunks = 6;
