@@ -47,14 +47,12 @@ namespace Touchdown
         bool m_SeesStartOverlaps;
 
         /// <summary>Creates a context with a hit buffer of <paramref name="hitCapacity"/> entries (allocated here, once).</summary>
-        /// <param name="hitCapacity">Most hits one query can report, ≥ 1. Unity sorts hits by distance, so a full buffer drops the farthest.</param>
-        /// <exception cref="ArgumentException">When <paramref name="hitCapacity"/> is below 1.</exception>
+        /// <param name="hitCapacity">Most hits one query can report; values below 1 give 1. Unity sorts hits by distance, so a full buffer drops the farthest.</param>
         public PhysicsCastContext(int hitCapacity = DefaultHitCapacity)
         {
-            if (hitCapacity < 1)
-                throw new ArgumentException("The hit buffer needs at least one entry.", nameof(hitCapacity));
-            m_Hits = new RaycastHit2D[hitCapacity];
-            m_Overlaps = new Collider2D[hitCapacity];
+            int capacity = Math.Max(1, hitCapacity); // like its neighbours, never throws on bad input
+            m_Hits = new RaycastHit2D[capacity];
+            m_Overlaps = new Collider2D[capacity];
         }
 
         /// <summary>Entries in the preallocated hit buffer.</summary>
