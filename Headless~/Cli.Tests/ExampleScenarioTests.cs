@@ -30,7 +30,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(r.GetProperty("step").GetInt32(), Is.EqualTo(expected.Step));
             Assert.That(r.GetProperty("time").GetDouble(), Is.EqualTo(expected.Time).Within(1e-4));
-            AssertVector(r, "bodyPosition", expected.X, expected.Y, 1e-3);
+            AssertVector(r, "centerOfMass", expected.X, expected.Y, 1e-3);
             AssertVector(r, "impactVelocity", expected.Vx, expected.Vy, 1e-3);
             AssertContactPoint(r, f, f.Reach + expected.Gap);
         }
@@ -45,7 +45,7 @@ namespace Touchdown.Cli.Tests
             double speedIn = Math.Abs(f.Nx * expected.Vx + f.Ny * expected.Vy);
             Assert.That(r.GetProperty("time").GetDouble(), Is.EqualTo(expected.Time).Within(2e-4 / speedIn + 1e-5));
             Assert.That(r.GetProperty("step").GetInt32(), Is.EqualTo(expected.Step));
-            AssertVector(r, "bodyPosition", expected.X, expected.Y, 2e-4);
+            AssertVector(r, "centerOfMass", expected.X, expected.Y, 2e-4);
             AssertVector(r, "impactVelocity", expected.Vx, expected.Vy, 2e-3);
             AssertContactPoint(r, f, f.Reach);
         }
@@ -58,7 +58,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(r.GetProperty("step").GetInt32(), Is.EqualTo(expected.Step));
             Assert.That(r.GetProperty("time").GetDouble(), Is.EqualTo(expected.Time).Within(1e-4));
-            AssertVector(r, "bodyPosition", expected.X, expected.Y, 1e-3);
+            AssertVector(r, "centerOfMass", expected.X, expected.Y, 1e-3);
             AssertContactPoint(r, f, f.Reach);
         }
 
@@ -124,7 +124,7 @@ namespace Touchdown.Cli.Tests
         /// <summary>The contact point lies on the surface, <paramref name="reach"/> from the body centre against the normal.</summary>
         static void AssertContactPoint(JsonElement r, Flight f, double reach)
         {
-            JsonElement point = r.GetProperty("point"), body = r.GetProperty("bodyPosition");
+            JsonElement point = r.GetProperty("point"), body = r.GetProperty("centerOfMass");
             double px = point[0].GetDouble(), py = point[1].GetDouble();
             Assert.That(f.Nx * px + f.Ny * py, Is.EqualTo(f.C).Within(1e-3), "on the surface line");
             Assert.That(px, Is.InRange(f.MinX, f.MaxX));

@@ -53,8 +53,8 @@ namespace Touchdown.Conformance
                     truth.Landed = true;
                     truth.Step = k;
                     truth.SurfaceId = (int)other;
-                    truth.BodyPosition = aIsBody ? new Vector2(e.Ax, e.Ay) : new Vector2(e.Bx, e.By);
-                    truth.InToi = truth.BodyPosition != before;
+                    truth.CenterOfMass = aIsBody ? new Vector2(e.Ax, e.Ay) : new Vector2(e.Bx, e.By);
+                    truth.InToi = truth.CenterOfMass != before;
                     truth.PointCount = e.PointCount;
                     truth.Point0 = new Vector2(e.P0x, e.P0y);
                     truth.Point1 = new Vector2(e.P1x, e.P1y);

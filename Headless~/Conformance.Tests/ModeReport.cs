@@ -62,8 +62,8 @@ namespace Touchdown.Conformance
                 PointErrors.Add(Prediction.ToManifold(r.Point, truth) * 1000);
             }
             if ((predicted != truth.Landed || (truth.Landed && !exact)) && Failures.Count < 12)
-                Failures.Add($"seed {seed} {s.Describe()}\n    Box2D: {(truth.Landed ? $"step {truth.Step} ({(truth.InToi ? "TOI" : "collide")} phase) surface {truth.SurfaceId} t {truth.Time:F6} body ({truth.BodyPosition.X:R}, {truth.BodyPosition.Y:R})" : "no contact")}"
-                    + $"\n    core:  {r.Status} step {r.Step} surface {r.SurfaceId} t {r.Time:F6} body ({r.BodyPosition.X:R}, {r.BodyPosition.Y:R})");
+                Failures.Add($"seed {seed} {s.Describe()}\n    Box2D: {(truth.Landed ? $"step {truth.Step} ({(truth.InToi ? "TOI" : "collide")} phase) surface {truth.SurfaceId} t {truth.Time:F6} body ({truth.CenterOfMass.X:R}, {truth.CenterOfMass.Y:R})" : "no contact")}"
+                    + $"\n    core:  {r.Status} step {r.Step} surface {r.SurfaceId} t {r.Time:F6} body ({r.CenterOfMass.X:R}, {r.CenterOfMass.Y:R})");
         }
 
         /// <summary>The p-quantile (nearest rank) of <paramref name="values"/>; NaN when empty.</summary>

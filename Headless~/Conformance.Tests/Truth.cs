@@ -19,7 +19,7 @@ namespace Touchdown.Conformance
         /// </summary>
         public double Time;
         /// <summary>The body origin when BeginContact fired.</summary>
-        public Vector2 BodyPosition;
+        public Vector2 CenterOfMass;
         /// <summary>World manifold points (1 or 2).</summary>
         public Vector2 Point0, Point1;
         /// <summary>Manifold point count.</summary>

@@ -87,7 +87,7 @@ namespace Touchdown.Properties
         static (Scenario, Scenario) Drop(LaunchState launch, PredictionSettings settings, bool reference, ProbeShape probe, bool oneSided, float depth, float raise)
         {
             // Clearance the raised ground keeps from the probe at launch: its largest extent, the skin, and a margin.
-            float extent = !reference ? 0f : probe.Kind == ProbeKind.Box ? 0.5f * probe.Size.Length() : Math.Max(probe.Radius, 0.5f * probe.Size.Y);
+            float extent = !reference ? 0f : probe.Kind == CastShape.Box ? 0.5f * probe.Size.Length() : Math.Max(probe.Radius, 0.5f * probe.Size.Y);
             float clearance = extent + settings.ContactOffset + 0.05f;
             float lower = clearance + depth;
             float raised = lower - raise * depth;

@@ -14,8 +14,8 @@ namespace Touchdown.Properties
             Ensure(r.Step >= 1 && r.Step <= steps && (!inside || r.Step == 1), "Step in [1, EffectiveSteps] (1 for StartedInside)", r);
             double slack = 2e-6 * r.Time + 1e-7;
             Ensure(r.Time >= (r.Step - 1) * (double)step - slack && r.Time <= r.Step * (double)step + slack, "Time lies within its step's interval", r);
-            Ensure(DocumentedRules.Finite(r.Point) && DocumentedRules.Finite(r.BodyPosition) && DocumentedRules.Finite(r.Normal)
-                && DocumentedRules.Finite(r.ImpactVelocity), "Point, BodyPosition, Normal, ImpactVelocity finite", r);
+            Ensure(DocumentedRules.Finite(r.Point) && DocumentedRules.Finite(r.CenterOfMass) && DocumentedRules.Finite(r.Normal)
+                && DocumentedRules.Finite(r.ImpactVelocity), "Point, CenterOfMass, Normal, ImpactVelocity finite", r);
             Ensure(Math.Abs(r.Normal.Length() - 1f) <= 1e-3f, "Normal has unit length", r);
             Ensure(r.SurfaceId >= 1 && r.SurfaceId <= surfaceCount, "SurfaceId names a shape of the world", r);
 
@@ -25,7 +25,7 @@ namespace Touchdown.Properties
             Ensure(r.Surface == DocumentedRules.Classify(r.SurfaceAngle, q.Settings.MaxGroundAngle), "Surface follows the documented ground/wall/ceiling bands", r);
 
             Ensure(count == r.Step + 1, "the path holds the launch, Step − 1 positions and the body position", r);
-            Ensure(ResultBits.Same(path[count - 1], r.BodyPosition), "the path ends exactly at BodyPosition", r);
+            Ensure(ResultBits.Same(path[count - 1], r.CenterOfMass), "the path ends exactly at CenterOfMass", r);
             Vector2 previous = path[count - 2];
             if (q.Settings.Model == MotionModel.FixedStep)
             {
@@ -34,9 +34,9 @@ namespace Touchdown.Properties
                 double fraction = r.Time / (double)step - (r.Step - 1);
                 Vector2 expected = previous + (float)fraction * move;
                 double tolerance = 4e-6 * (Magnitude(previous) + move.Length()) + move.Length() * 4 * Ulp(r.Time) / step + 1e-6;
-                Ensure(Vector2.Distance(expected, r.BodyPosition) <= tolerance,
-                    "BodyPosition lies on the step segment from the previous path point, at the time's fraction (detail: off by, allowed)",
-                    r, Vector2.Distance(expected, r.BodyPosition), tolerance);
+                Ensure(Vector2.Distance(expected, r.CenterOfMass) <= tolerance,
+                    "CenterOfMass lies on the step segment from the previous path point, at the time's fraction (detail: off by, allowed)",
+                    r, Vector2.Distance(expected, r.CenterOfMass), tolerance);
                 // Exact sweeps accept only normals opposing the motion (SweepQuery's contract). Checked for the package's
                 // reference caster only: the test-only SegmentTestWorld cannot resolve normals of discs far below its double
                 // precision at the scene's scale (a contact offset of 1e-17 around coordinates of 0.1). The segment swept is
@@ -46,7 +46,7 @@ namespace Touchdown.Properties
                 // A contact the engine registers at a pose (the collide phase of the next step) may be with a surface the
                 // body moves away from or along: Box2D's manifold does not look at the motion. Only sweep contacts are checked.
                 Vector2 swept = (previous + move) - previous;
-                bool atPose = r.Step >= 2 && ResultBits.Same(previous, r.BodyPosition);
+                bool atPose = r.Step >= 2 && ResultBits.Same(previous, r.CenterOfMass);
                 if (q.Caster == CasterChoice.Reference && swept.Length() > 1e-5f && !atPose)
                     Ensure(Vector2.Dot(r.Normal, swept) <= 1e-4f * swept.Length(), "Normal opposes the swept motion (reference caster)", r);
             }
@@ -58,8 +58,8 @@ namespace Touchdown.Properties
                     return;
                 curve.At(r.Time, out Vector2 onCurve, out Vector2 velocity);
                 double tolerance = curve.MaxAcceleration * step * (double)step / 8 * 1.01 + 2e-6 * curve.Scale(r.Time) + 1e-5;
-                Ensure(Vector2.Distance(onCurve, r.BodyPosition) <= tolerance,
-                    "BodyPosition lies within a·Δt²/8 of the curve at Time (detail: off by, allowed)", r, Vector2.Distance(onCurve, r.BodyPosition), tolerance);
+                Ensure(Vector2.Distance(onCurve, r.CenterOfMass) <= tolerance,
+                    "CenterOfMass lies within a·Δt²/8 of the curve at Time (detail: off by, allowed)", r, Vector2.Distance(onCurve, r.CenterOfMass), tolerance);
                 double velocityTolerance = 4e-6 * (curve.Speed + curve.MaxAcceleration * r.Time) + curve.MaxAcceleration * 4 * Ulp(r.Time) + 1e-5;
                 Ensure(Vector2.Distance(velocity, r.ImpactVelocity) <= velocityTolerance,
                     "ImpactVelocity is the curve's velocity at Time (detail: off by, allowed)", r, Vector2.Distance(velocity, r.ImpactVelocity), velocityTolerance);
@@ -84,7 +84,7 @@ namespace Touchdown.Properties
                 // The clamp v − (along − terminal)·down rounds relative to the speed before it, which is at most the previous
                 // step's speed plus h·(gravity + hook).
                 double before = (i == 1 ? q.Launch.Velocity.Length() : (path[i - 1] - path[i - 2]).Length() / h) + h * pull;
-                if (gravity && !float.IsPositiveInfinity(q.Settings.TerminalSpeed))
+                if (gravity && q.Settings.TerminalSpeed > 0f && !float.IsPositiveInfinity(q.Settings.TerminalSpeed))
                     Ensure(Vector2.Dot(move, down) <= h * (double)q.Settings.TerminalSpeed * (1 + 1e-5) + rounding + 4e-7 * h * before + 1e-6 * move.Length(),
                         "every path step falls at most h·TerminalSpeed (detail: index)", r, i);
             }
@@ -120,7 +120,7 @@ namespace Touchdown.Properties
             // when nothing was found (its registration would fall in the step after the window). So are the first poses while
             // the body is still within the skin of what it started touching: the surface it leaves is not a landing.
             bool contact = r.Status == LandingStatus.Landed || r.Status == LandingStatus.StartedInside;
-            bool lastExempt = !contact || (r.Step >= 2 && ResultBits.Same(path[points - 1], r.BodyPosition));
+            bool lastExempt = !contact || (r.Step >= 2 && ResultBits.Same(path[points - 1], r.CenterOfMass));
             bool leaving = runner.Cast(new SweepQuery(path[0], path[0], skin, false), out _);
             for (int i = 1; i < points; i++)
             {

@@ -85,7 +85,7 @@ namespace Touchdown.Properties
         }
 
         static void EnsureNoContact(in LandingResult r) => Ensure(
-            r.Point == Vector2.Zero && r.BodyPosition == Vector2.Zero && r.Normal == Vector2.Zero && r.Time == 0f && r.Step == 0
+            r.Point == Vector2.Zero && r.CenterOfMass == Vector2.Zero && r.Normal == Vector2.Zero && r.Time == 0f && r.Step == 0
             && r.ImpactVelocity == Vector2.Zero && r.SurfaceAngle == 0f && r.Surface == SurfaceKind.None && r.SurfaceId == 0,
             "a result without contact has zero geometric fields", r);
 

@@ -23,7 +23,7 @@ namespace Touchdown.Motion.Conformance.Tests
         public readonly int Step;
 
         /// <summary>Body origin at the callback.</summary>
-        public readonly Vector2 BodyPosition;
+        public readonly Vector2 CenterOfMass;
 
         /// <summary>Mean of the manifold's world points.</summary>
         public readonly Vector2 Point;
@@ -32,10 +32,10 @@ namespace Touchdown.Motion.Conformance.Tests
         public readonly Vector2 Normal;
 
         /// <summary>Creates a record.</summary>
-        public EngineContact(int step, Vector2 bodyPosition, Vector2 point, Vector2 normal)
+        public EngineContact(int step, Vector2 centerOfMass, Vector2 point, Vector2 normal)
         {
             Step = step;
-            BodyPosition = bodyPosition;
+            CenterOfMass = centerOfMass;
             Point = point;
             Normal = normal;
         }

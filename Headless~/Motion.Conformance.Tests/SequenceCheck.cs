@@ -35,7 +35,7 @@ namespace Touchdown.Motion.Conformance.Tests
             {
                 BounceContact p = predicted[k];
                 EngineContact e = engine.Contacts[k];
-                float place = Vector2.Distance(p.ResolvedPosition, e.BodyPosition);
+                float place = Vector2.Distance(p.ResolvedPosition, e.CenterOfMass);
                 bool sameStep = p.ResolvedStep == e.Step;
                 float velocityError = sameStep ? Vector2.Distance(p.VelocityAfter, engine.Velocities[e.Step]) : 0f;
                 float after = sameStep ? Vector2.Distance(p.PositionAfter, engine.Positions[e.Step]) : 0f;
@@ -65,7 +65,7 @@ namespace Touchdown.Motion.Conformance.Tests
             for (int k = 0; k < Math.Min(engine.Contacts.Count, 4); k++)
             {
                 EngineContact e = engine.Contacts[k];
-                text.AppendLine($"  E{k + 1}: step {e.Step} body {Fmt(e.BodyPosition)} point {Fmt(e.Point)} " +
+                text.AppendLine($"  E{k + 1}: step {e.Step} body {Fmt(e.CenterOfMass)} point {Fmt(e.Point)} " +
                     $"v before {Fmt(engine.Velocities[e.Step - 1])} after {Fmt(engine.Velocities[e.Step])} pos after {Fmt(engine.Positions[e.Step])}");
             }
             return text.ToString();

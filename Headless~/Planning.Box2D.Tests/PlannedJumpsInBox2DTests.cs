@@ -150,7 +150,7 @@ namespace Touchdown.Planning.Box2D.Tests
                     point.Y = target.Y;
                 float miss = touched ? Vector2.Distance(point, target) : float.PositiveInfinity;
                 string context = $"{detection} seed {seed} target {i} {target} from {start} damping {damping} {constraint.Fixed} {constraint.Value}: " +
-                    $"v {plan.Velocity} planned {plan.Landing.Point} body {plan.Landing.BodyPosition} step {plan.Landing.Step}; " +
+                    $"v {plan.Velocity} planned {plan.Landing.Point} body {plan.Landing.CenterOfMass} step {plan.Landing.Step}; " +
                     $"Box2D touched box {box} at {point} ({miss:F4} away)";
                 Assert.That(touched && box == 100 + platform, Is.True, context);
                 Assert.That(miss, Is.LessThanOrEqualTo(k_Tolerance), context);

@@ -38,10 +38,10 @@ namespace Touchdown
         public Vector2 Normal => Result.Normal.ToUnity();
 
         /// <summary>Where <c>Rigidbody2D.position</c> (the body's origin; the transform's position without a body) will be at contact (world units).</summary>
-        public Vector2 BodyPosition => Result.BodyPosition.ToUnity() - m_CenterOfMassOffset;
+        public Vector2 BodyPosition => Result.CenterOfMass.ToUnity() - m_CenterOfMassOffset;
 
         /// <summary>Where the body's centre of mass will be at contact (world units): the point the core predicted.</summary>
-        public Vector2 CenterOfMassPosition => Result.BodyPosition.ToUnity();
+        public Vector2 CenterOfMassPosition => Result.CenterOfMass.ToUnity();
 
         /// <summary>Seconds from the state the prediction read to the contact (see <see cref="LandingPredictor.TimeToLand"/> for "from now").</summary>
         public float Time => Result.Time;

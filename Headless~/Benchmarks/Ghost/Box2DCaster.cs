@@ -46,23 +46,23 @@ namespace Touchdown.Benchmarks
             float radius = 0f;
             switch (probe.Kind)
             {
-                case ProbeKind.Circle:
+                case CastShape.Circle:
                     points[0] = Vector2.Zero;
                     count = 1;
                     radius = probe.Radius;
                     break;
-                case ProbeKind.Capsule when half.Y > probe.Radius:
+                case CastShape.Capsule when half.Y > probe.Radius:
                     points[0] = new Vector2(0f, probe.Radius - half.Y);
                     points[1] = new Vector2(0f, half.Y - probe.Radius);
                     count = 2;
                     radius = probe.Radius;
                     break;
-                case ProbeKind.Capsule:
+                case CastShape.Capsule:
                     points[0] = Vector2.Zero;
                     count = 1;
                     radius = probe.Radius;
                     break;
-                case ProbeKind.Box when half.X > 0f && half.Y > 0f:
+                case CastShape.Box when half.X > 0f && half.Y > 0f:
                     points[0] = -half;
                     points[1] = new Vector2(half.X, -half.Y);
                     points[2] = half;
@@ -76,7 +76,7 @@ namespace Touchdown.Benchmarks
             }
             m_Probe = B2Geometry.MakeProxy(points.Slice(0, count), radius);
             m_HalfExtent = Vector2.Max(half, new Vector2(radius));
-            m_IsPoint = probe.Kind == ProbeKind.Point || (count == 1 && radius == 0f);
+            m_IsPoint = probe.Kind == CastShape.Ray || (count == 1 && radius == 0f);
         }
 
         /// <inheritdoc />

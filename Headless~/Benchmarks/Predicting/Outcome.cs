@@ -43,6 +43,6 @@ namespace Touchdown.Benchmarks
         /// <summary>Converts a solver result.</summary>
         /// <param name="r">The result.</param>
         /// <returns>The outcome.</returns>
-        public static Outcome From(in LandingResult r) => new Outcome(r.HasLanded, r.Time, r.Step, r.BodyPosition, r.SurfaceId, r.CastCount);
+        public static Outcome From(in LandingResult r) => new Outcome(r.HasLanded, r.Time, r.Step, r.CenterOfMass, r.SurfaceId, r.CastCount);
     }
 }

@@ -85,7 +85,7 @@ namespace Touchdown.Cli.Tests
             JsonElement r = DropScene.Predict(json, "fixed-step");
 
             JsonElement first = r.GetProperty("contacts")[0];
-            foreach (string field in new[] { "time", "step", "point", "bodyPosition", "impactVelocity", "terrainIndex" })
+            foreach (string field in new[] { "time", "step", "point", "centerOfMass", "impactVelocity", "terrainIndex" })
                 Assert.That(JsonSerializer.Serialize(first.GetProperty(field)), Is.EqualTo(JsonSerializer.Serialize(r.GetProperty(field))), field);
         }
 

@@ -39,7 +39,7 @@ namespace Touchdown.Cli.Tests
             (float px, float py) = PlanScene.Vector(landing.GetProperty("point"));
             Assert.That(Math.Sqrt((px - x) * (px - x) + (py - y) * (py - y)), Is.LessThanOrEqualTo(0.01), "lands within the tolerance of the target");
             JsonElement planned = result.GetProperty("landing");
-            foreach (string field in new[] { "time", "step", "point", "bodyPosition", "impactVelocity", "terrainIndex" })
+            foreach (string field in new[] { "time", "step", "point", "centerOfMass", "impactVelocity", "terrainIndex" })
                 Assert.That(JsonSerializer.Serialize(planned.GetProperty(field)), Is.EqualTo(JsonSerializer.Serialize(landing.GetProperty(field))), field);
         }
     }

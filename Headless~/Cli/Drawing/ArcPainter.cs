@@ -82,7 +82,7 @@ namespace Touchdown.Cli
             {
                 if (!run.Hit) continue;
                 string color = ModelStyle.Color(run.Model);
-                Body(svg, view, scenario.Body.Shape, run.Result.BodyPosition, "fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.3\"");
+                Body(svg, view, scenario.Body.Shape, run.Result.CenterOfMass, "fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.3\"");
                 Vector2 p = view.ToPixel(run.Result.Point), n = Viewport.Direction(run.Result.Normal);
                 bool seen = false;
                 foreach ((Vector2 Point, Vector2 Normal) o in normals)
@@ -189,13 +189,13 @@ namespace Touchdown.Cli
             double s = view.Scale;
             switch (shape.Kind)
             {
-                case ProbeKind.Circle:
+                case CastShape.Circle:
                     svg.Circle(c, shape.Radius * s, attributes);
                     break;
-                case ProbeKind.Box:
+                case CastShape.Box:
                     svg.Rect(c.X - shape.Size.X * s / 2, c.Y - shape.Size.Y * s / 2, shape.Size.X * s, shape.Size.Y * s, attributes);
                     break;
-                case ProbeKind.Capsule:
+                case CastShape.Capsule:
                     double r = Math.Min(shape.Size.X, shape.Size.Y) * s / 2;
                     svg.Rect(c.X - shape.Size.X * s / 2, c.Y - shape.Size.Y * s / 2, shape.Size.X * s, shape.Size.Y * s,
                         "rx=\"" + Svg.N(r) + "\" " + attributes);
@@ -205,7 +205,7 @@ namespace Touchdown.Cli
 
         /// <summary>Half extents of the body (world units), for framing the view.</summary>
         public static Vector2 HalfExtents(ProbeShape shape) =>
-            shape.Kind == ProbeKind.Circle ? new Vector2(shape.Radius, shape.Radius)
-            : shape.Kind == ProbeKind.Point ? Vector2.Zero : shape.Size / 2;
+            shape.Kind == CastShape.Circle ? new Vector2(shape.Radius, shape.Radius)
+            : shape.Kind == CastShape.Ray ? Vector2.Zero : shape.Size / 2;
     }
 }

@@ -64,7 +64,7 @@ namespace Touchdown.Cli
             ArcPainter.Labels(svg, view, panel.Runs, obstacles, terrain, area, avoid);
             Gravity(svg, s, badge);
             LegendPainter.Paint(svg, 20, k_PlotTop + k_PlotHeight + 44, panel.Runs);
-            string outline = s.Body.Shape.Kind == ProbeKind.Point ? "" : " Dashed outline: body at launch; solid: at contact.";
+            string outline = s.Body.Shape.Kind == CastShape.Ray ? "" : " Dashed outline: body at launch; solid: at contact.";
             svg.Text(20, k_PlotTop + k_PlotHeight + 44 + 3 * LegendPainter.RowHeight + 4,
                 "Dots: samples (fixed-step: physics steps). Rings: contacts, arrows: surface normals." + outline, "class=\"tick\"");
             svg.Raw("</g>");
@@ -72,8 +72,8 @@ namespace Touchdown.Cli
 
         static string Subtitle(Scenario s)
         {
-            string shape = s.Body.Shape.Kind == ProbeKind.Point ? "point body"
-                : s.Body.Shape.Kind == ProbeKind.Circle ? "circle body r " + Svg.Label(s.Body.Shape.Radius, 2)
+            string shape = s.Body.Shape.Kind == CastShape.Ray ? "point body"
+                : s.Body.Shape.Kind == CastShape.Circle ? "circle body r " + Svg.Label(s.Body.Shape.Radius, 2)
                 : s.Body.Shape.Kind.ToString().ToLowerInvariant() + " body " + Svg.Label(s.Body.Shape.Size.X, 2) + "\u00d7" + Svg.Label(s.Body.Shape.Size.Y, 2);
             string text = "launch " + Svg.Pair(s.Body.Position, 2) + " m, " + (s.Target != null ? "planned " : "") + "v " + Svg.Pair(s.Body.Velocity, 2) + " m/s \u00b7 g "
                 + Svg.Pair(s.Gravity * s.Body.GravityScale, 2) + " m/s\u00b2 \u00b7 " + shape;
@@ -101,7 +101,7 @@ namespace Touchdown.Cli
                 if (s.Target != null) focus.Include(s.Target.Point);
                 if (!run.Hit) continue;
                 focus.Include(run.Result.Point);
-                focus.Include(run.Result.BodyPosition, half.X, half.Y);
+                focus.Include(run.Result.CenterOfMass, half.X, half.Y);
             }
             return focus;
         }

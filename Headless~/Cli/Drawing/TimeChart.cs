@@ -52,7 +52,7 @@ namespace Touchdown.Cli
                 foreach (ModelRun run in runs)
                     if (run.Model == model && run.Hit)
                     {
-                        var p = new Vector2((float)(left + run.Result.Time / tMax * width), scene.PixelY(run.Result.BodyPosition.Y));
+                        var p = new Vector2((float)(left + run.Result.Time / tMax * width), scene.PixelY(run.Result.CenterOfMass.Y));
                         svg.Circle(p, ModelStyle.RingRadius(model), "fill=\"none\" stroke=\"" + ModelStyle.Color(model) + "\" stroke-width=\"2\"");
                     }
             svg.Raw("</g>");

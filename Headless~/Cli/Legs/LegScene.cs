@@ -59,7 +59,7 @@ namespace Touchdown.Cli
                 scene.Frames.Add(Pose(entry, result, gravity, scene.BodyAt(t), offset, result.Time - t, scene.Facing, 0f, reach));
             }
             float depth = reach ? LegRig.Settings.CrouchPeakDepth(scene.Touchdown.Feet.NormalImpactSpeed) : 0f;
-            scene.Crouch = Pose(entry, result, gravity, result.BodyPosition, offset, 0f, scene.Facing, depth, reach);
+            scene.Crouch = Pose(entry, result, gravity, result.CenterOfMass, offset, 0f, scene.Facing, depth, reach);
             return scene;
         }
 
@@ -84,7 +84,7 @@ namespace Touchdown.Cli
             var side = new Vector2(up.Y, -up.X);
             float figure = LegRig.FigureHalfWidth * Math.Abs(Vector2.Dot(normal, side)) + LegRig.FigureHalfHeight * Math.Abs(Vector2.Dot(normal, up));
             Vector2 half = ArcPainter.HalfExtents(shape);
-            float body = shape.Kind == ProbeKind.Circle ? shape.Radius : half.X * Math.Abs(normal.X) + half.Y * Math.Abs(normal.Y);
+            float body = shape.Kind == CastShape.Circle ? shape.Radius : half.X * Math.Abs(normal.X) + half.Y * Math.Abs(normal.Y);
             return normal * (figure - body);
         }
 
@@ -98,7 +98,7 @@ namespace Touchdown.Cli
             float h = Run.Step;
             int last = Run.PathCount - 1; // the contact position; steps 0 .. last − 1 before it
             if (last < 1 || t >= r.Time)
-                return r.BodyPosition;
+                return r.CenterOfMass;
             int i = Math.Min((int)(t / h), last - 1);
             float segmentEnd = i + 1 == last ? r.Time : (i + 1) * h;
             float f = (t - i * h) / (segmentEnd - i * h);

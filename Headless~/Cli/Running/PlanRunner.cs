@@ -36,7 +36,7 @@ namespace Touchdown.Cli
                 if (Vector2.Distance(path[i], s.Target.Point) < Vector2.Distance(path[nearest], s.Target.Point)) nearest = i;
             int first = from + 1, n = System.Math.Max(0, nearest - first + 1);
             var part = new Vector2[n + 1];
-            part[0] = plan.Landing.BodyPosition;
+            part[0] = plan.Landing.CenterOfMass;
             System.Array.Copy(path, first, part, 1, n);
             return part;
         }

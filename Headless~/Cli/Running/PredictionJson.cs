@@ -120,7 +120,7 @@ namespace Touchdown.Cli
             if (hit) w.WriteNumber("step", r.Step);
             else w.WriteNull("step");
             Vector(w, "point", r.Point, hit);
-            Vector(w, "bodyPosition", r.BodyPosition, hit);
+            Vector(w, "centerOfMass", r.CenterOfMass, hit);
             Vector(w, "normal", r.Normal, hit);
             Vector(w, "impactVelocity", r.ImpactVelocity, hit);
             Number(w, "surfaceAngle", r.SurfaceAngle, hit);

@@ -47,6 +47,8 @@ namespace Touchdown.Properties
                 Model = a.Item1, FixedDeltaTime = a.Item2, TimeStep = a.Item3, MaxSteps = a.Item4,
                 MaxTime = b.Item1, ContactOffset = b.Item2, MaxTranslationSpeed = b.Item3, MaxGroundAngle = b.Item4,
                 RefinementTolerance = c.Item1, TerminalSpeed = c.Item2, RiseGravityMultiplier = c.Item3, FallGravityMultiplier = c.Item4,
+                MaxContacts = PredictionSettings.Default.MaxContacts, BounceThreshold = PredictionSettings.Default.BounceThreshold,
+                BodyMaterial = PredictionSettings.Default.BodyMaterial,
             });
 
         static readonly Gen<Vector2> s_Gravity = EdgeValues.Pick(

@@ -79,7 +79,7 @@ namespace Touchdown.Properties
             Require(a.Step == b.Step, "the contact happens in the same step", a, b);
             Require(!pointLike || a.SurfaceId == b.SurfaceId, "the same surface is hit", a, b);
             Require(Math.Abs(a.Time - b.Time) <= timeTolerance, "the contact time is unchanged", a, b, timeTolerance);
-            Require(Vector2.Distance(point(a.BodyPosition), b.BodyPosition) <= positionTolerance, "the body position moves with the transform", a, b, positionTolerance);
+            Require(Vector2.Distance(point(a.CenterOfMass), b.CenterOfMass) <= positionTolerance, "the body position moves with the transform", a, b, positionTolerance);
             Require(!pointLike || Vector2.Distance(point(a.Point), b.Point) <= positionTolerance, "the contact point moves with the transform", a, b, positionTolerance);
             Require(Vector2.Distance(vector(a.Normal), b.Normal) <= 1e-3 + positionTolerance, "the normal turns with the transform", a, b);
             Require(Vector2.Distance(vector(a.ImpactVelocity), b.ImpactVelocity) <= accel * timeTolerance + 1e-6 * speed + 1e-5,
@@ -94,7 +94,7 @@ namespace Touchdown.Properties
                 Require(a.Surface == b.Surface, "the surface kind is unchanged", a, b);
         }
 
-        static bool PointLike(Scenario s) => s.Caster == CasterChoice.SegmentTest || s.Probe.Kind == ProbeKind.Point || s.Probe.Kind == ProbeKind.Circle;
+        static bool PointLike(Scenario s) => s.Caster == CasterChoice.SegmentTest || s.Probe.Kind == CastShape.Ray || s.Probe.Kind == CastShape.Circle;
 
         static void Tolerances(Scenario sa, Scenario sb, in LandingResult r, out double time, out double position, out double accel, out double speed)
         {
@@ -129,7 +129,7 @@ namespace Touchdown.Properties
             float reach = (s.Caster == CasterChoice.Reference ? 0.5f * s.Probe.Size.Length() : 0f) + s.Settings.ContactOffset;
             foreach (Vector2 v in s.Scene.Vertices())
             {
-                if (Vector2.Distance(v, r.Point) < 5e-3f || Vector2.Distance(v, r.BodyPosition) < reach + 5e-3f)
+                if (Vector2.Distance(v, r.Point) < 5e-3f || Vector2.Distance(v, r.CenterOfMass) < reach + 5e-3f)
                     return "vertex";
             }
             return null;
@@ -153,7 +153,7 @@ namespace Touchdown.Properties
                 vx = (vx + h * g.X * k) / (1 + h * s.Launch.LinearDamping);
                 vy = (vy + h * g.Y * k) / (1 + h * s.Launch.LinearDamping);
                 u = vx * down.X + vy * down.Y;
-                if (u > p.TerminalSpeed)
+                if (p.TerminalSpeed > 0f && u > p.TerminalSpeed) // 0 = no cap
                 {
                     vx -= (u - p.TerminalSpeed) * down.X;
                     vy -= (u - p.TerminalSpeed) * down.Y;

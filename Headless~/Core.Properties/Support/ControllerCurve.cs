@@ -27,7 +27,7 @@ namespace Touchdown.Properties
             double along = launch.Velocity.X * m_DownX + launch.Velocity.Y * m_DownY;
             m_AcrossX = launch.Velocity.X - along * m_DownX;
             m_AcrossY = launch.Velocity.Y - along * m_DownY;
-            m_Terminal = g > 0 ? settings.TerminalSpeed : double.PositiveInfinity;
+            m_Terminal = g > 0 && settings.TerminalSpeed > 0f ? settings.TerminalSpeed : double.PositiveInfinity; // 0 = no cap
             m_U0 = Math.Min(along, m_Terminal);
             m_Rise = g * settings.RiseGravityMultiplier;
             m_Fall = g * settings.FallGravityMultiplier;

@@ -23,9 +23,13 @@ namespace Touchdown.Properties
             && s.MaxTranslationSpeed >= PredictionLimits.MinTranslationSpeed
             && Within(s.MaxGroundAngle, 0f, PredictionLimits.MaxGroundAngle)
             && Within(s.RefinementTolerance, PredictionLimits.MinRefinementTolerance, PredictionLimits.MaxRefinementTolerance)
-            && s.TerminalSpeed > 0f
+            && s.TerminalSpeed >= 0f // 0 and +∞: no cap
             && Within(s.RiseGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier)
-            && Within(s.FallGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier);
+            && Within(s.FallGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier)
+            && s.MaxContacts >= 1 && s.MaxContacts <= 1000
+            && s.BounceThreshold >= 0f && !float.IsInfinity(s.BounceThreshold)
+            && s.BodyMaterial.Friction >= 0f && !float.IsInfinity(s.BodyMaterial.Friction)
+            && s.BodyMaterial.Bounciness >= 0f && !float.IsInfinity(s.BodyMaterial.Bounciness);
 
         /// <summary>
         /// True when every launch value is finite, the position within <see cref="PredictionLimits.MaxCoordinate"/>, the velocity

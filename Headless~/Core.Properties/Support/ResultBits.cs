@@ -12,7 +12,7 @@ namespace Touchdown.Properties
         /// <param name="b">Second result.</param>
         /// <returns>Bitwise equality.</returns>
         public static bool Identical(in LandingResult a, in LandingResult b) =>
-            a.Status == b.Status && Same(a.Point, b.Point) && Same(a.BodyPosition, b.BodyPosition) && Same(a.Normal, b.Normal)
+            a.Status == b.Status && Same(a.Point, b.Point) && Same(a.CenterOfMass, b.CenterOfMass) && Same(a.Normal, b.Normal)
             && Same(a.Time, b.Time) && a.Step == b.Step && Same(a.ImpactVelocity, b.ImpactVelocity) && Same(a.SurfaceAngle, b.SurfaceAngle)
             && a.Surface == b.Surface && a.CastCount == b.CastCount && a.SurfaceId == b.SurfaceId;
 
@@ -47,7 +47,7 @@ namespace Touchdown.Properties
         /// <param name="r">The result.</param>
         /// <returns>One line.</returns>
         public static string Describe(in LandingResult r) =>
-            r.Status + " point " + SceneShape.Format(r.Point) + " body " + SceneShape.Format(r.BodyPosition) + " normal " + SceneShape.Format(r.Normal)
+            r.Status + " point " + SceneShape.Format(r.Point) + " body " + SceneShape.Format(r.CenterOfMass) + " normal " + SceneShape.Format(r.Normal)
             + " time " + r.Time.ToString("R", CultureInfo.InvariantCulture) + " step " + r.Step + " velocity " + SceneShape.Format(r.ImpactVelocity)
             + " angle " + r.SurfaceAngle.ToString("R", CultureInfo.InvariantCulture) + " surface " + r.Surface + " casts " + r.CastCount + " id " + r.SurfaceId;
     }

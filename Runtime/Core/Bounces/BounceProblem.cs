@@ -1,7 +1,7 @@
 namespace Touchdown
 {
     /// <summary>What <see cref="BounceSettings.Validate"/> found wrong.</summary>
-    public enum BounceProblem
+    internal enum BounceProblem
     {
         /// <summary>The settings are valid.</summary>
         None = 0,

@@ -4,10 +4,13 @@ namespace Touchdown
     /// How far a contact sequence goes and the body's side of each contact. Start from <see cref="Default"/>; an invalid
     /// value makes <see cref="BounceSolver"/> return <see cref="BounceStatus.InvalidSettings"/> instead of throwing.
     /// </summary>
-    public struct BounceSettings
+    internal struct BounceSettings
     {
         /// <summary>Largest <see cref="MaxContacts"/> accepted.</summary>
         public const int MaxContactsLimit = 1000;
+
+        /// <summary>Contacts a bounce prediction finds by default.</summary>
+        public const int DefaultMaxContacts = 3;
 
         /// <summary>Unity's default <c>Physics2D.bounceThreshold</c> (m/s).</summary>
         public const float DefaultBounceThreshold = 1f;
@@ -27,9 +30,19 @@ namespace Touchdown
         /// <summary>Three contacts, Unity's bounce threshold and default material.</summary>
         public static BounceSettings Default => new BounceSettings
         {
-            MaxContacts = 3,
+            MaxContacts = DefaultMaxContacts,
             BounceThreshold = DefaultBounceThreshold,
             BodyMaterial = SurfaceMaterial.Default,
+        };
+
+        /// <summary>The bounce fields of <paramref name="settings"/>.</summary>
+        /// <param name="settings">Prediction settings carrying the bounce fields.</param>
+        /// <returns>The bounce settings.</returns>
+        public static BounceSettings From(in PredictionSettings settings) => new BounceSettings
+        {
+            MaxContacts = settings.MaxContacts,
+            BounceThreshold = settings.BounceThreshold,
+            BodyMaterial = settings.BodyMaterial,
         };
 
         /// <summary>Checks every field.</summary>

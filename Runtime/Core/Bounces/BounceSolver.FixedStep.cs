@@ -3,7 +3,7 @@ using System.Numerics;
 
 namespace Touchdown
 {
-    public static partial class BounceSolver
+    internal static partial class BounceSolver
     {
         /// <summary>Box2D's <c>b2_baumgarte</c> (Unity's <c>Physics2D.baumgarteScale</c> default): share of the penetration removed per position iteration.</summary>
         internal const float k_Baumgarte = 0.2f;
@@ -51,7 +51,7 @@ namespace Touchdown
 
             if (touch.TimeOfImpact)
             {
-                Vector2 pose = PushOut(touch.BodyPosition, n, EngineContact.ToiSeparation(skin) - skin,
+                Vector2 pose = PushOut(touch.CenterOfMass, n, EngineContact.ToiSeparation(skin) - skin,
                     k_ToiBaumgarte, k_ToiPositionIterations, -1.5f * EngineContact.k_LinearSlop);
                 Vector2 after = rules.Resolve(v, n, out bool bounced);
                 float remainder = Math.Max(0f, (float)(touch.Step * (double)h - touch.Time)); // TOI → end of step n
@@ -63,17 +63,17 @@ namespace Touchdown
             // Step n + 1 from x_n: the engine's own velocity update (gravity, damping, controller extras), then the contact solve.
             // x_{n−1} lay outside the skin (else an earlier step registered), so x_n is at most one step's relative travel inside it.
             float reach = 2f * skin + h * (v - rules.SurfaceVelocity).Length();
-            float separation = EngineContact.SkinSeparation(ref caster, touch.BodyPosition, n, skin, reach, touch.Time, ref casts);
+            float separation = EngineContact.SkinSeparation(ref caster, touch.CenterOfMass, n, skin, reach, touch.Time, ref casts);
             var next = new FixedStepIntegrator(
-                new LaunchState(touch.BodyPosition, v, flight.Gravity, flight.GravityScale, flight.LinearDamping), settings);
+                new LaunchState(touch.CenterOfMass, v, flight.Gravity, flight.GravityScale, flight.LinearDamping), settings);
             var none = new NoExtraAcceleration();
             next.Step(ref none);
             Vector2 solved = rules.Resolve(next.Velocity, n, out bool rebounded);
             solved = CapTranslation(solved, h, maxTranslation);
-            Vector2 moved = touch.BodyPosition + h * solved;
+            Vector2 moved = touch.CenterOfMass + h * solved;
             separation += h * Vector2.Dot(solved - rules.SurfaceVelocity, n); // separations change at the speed relative to the surface
             moved = PushOut(moved, n, separation, k_Baumgarte, k_PositionIterations, -3f * EngineContact.k_LinearSlop);
-            return new BounceContact(shifted, solved, step, touch.BodyPosition, moved,
+            return new BounceContact(shifted, solved, step, touch.CenterOfMass, moved,
                 rules.Friction, rules.Restitution, rebounded, false);
         }
 

@@ -10,7 +10,7 @@ namespace Touchdown
     /// velocity and position the body leaves with. Engine-free, allocation-free (contacts go into a caller-owned span),
     /// never throws. Exact for bodies with frozen rotation; see <c>Documentation~/how-it-works.md</c> for the rules.
     /// </summary>
-    public static partial class BounceSolver
+    internal static partial class BounceSolver
     {
         /// <summary>Speed below which a body that stopped bouncing counts as still rather than sliding (world units per second).</summary>
         public const float StillSpeed = 1e-3f;
@@ -183,12 +183,12 @@ namespace Touchdown
             double time = timeDone + touch.Time;
             int step = (int)Math.Max(1.0, Math.Ceiling(time / settings.TimeStep - 1e-9));
             LandingResult shifted = Shift(touch, time, step);
-            return new BounceContact(shifted, after, step, touch.BodyPosition, touch.BodyPosition, rules.Friction, rules.Restitution, bounced, false);
+            return new BounceContact(shifted, after, step, touch.CenterOfMass, touch.CenterOfMass, rules.Friction, rules.Restitution, bounced, false);
         }
 
         /// <summary>The touch with its time and step counted from the start of the sequence.</summary>
         static LandingResult Shift(in LandingResult touch, double time, int step) =>
-            new LandingResult(touch.Status, touch.Point, touch.BodyPosition, touch.Normal, (float)time, step,
+            new LandingResult(touch.Status, touch.Point, touch.CenterOfMass, touch.Normal, (float)time, step,
                 touch.ImpactVelocity, touch.SurfaceAngle, touch.Surface, touch.CastCount, touch.SurfaceId);
     }
 }

@@ -1,12 +1,12 @@
 namespace Touchdown
 {
-    /// <summary>Why a contact sequence (<see cref="BounceSolver"/>) stopped. Every value is documented in <c>Documentation~/how-it-works.md</c>.</summary>
+    /// <summary>Why a contact sequence (<c>LandingSolver.PredictBounces</c>) stopped. Every value is documented in <c>Documentation~/how-it-works.md</c>.</summary>
     public enum BounceStatus
     {
         /// <summary>No sequence has been computed (the value of <c>default(BounceResult)</c>).</summary>
         None = 0,
 
-        /// <summary><see cref="BounceSettings.MaxContacts"/> contacts were found; the body was still bouncing after the last.</summary>
+        /// <summary><see cref="PredictionSettings.MaxContacts"/> contacts were found; the body was still bouncing after the last.</summary>
         MaxContacts = 1,
 
         /// <summary>The last contact did not bounce (approach speed at or below the threshold, or no restitution) and friction stopped the body on the surface.</summary>

@@ -23,7 +23,7 @@ namespace Touchdown
     /// that (a documented approximation: see <c>Documentation~/how-it-works.md</c>).
     /// </para>
     /// </summary>
-    public static class ContactResponse
+    internal static class ContactResponse
     {
         /// <summary>The velocity after the contact solve.</summary>
         /// <param name="velocity">Velocity entering the solve (world units per second): for Box2D, after this step's gravity.</param>

@@ -7,7 +7,7 @@ namespace Touchdown
     /// mixes friction as <see cref="Mean"/> and bounciness as <see cref="Maximum"/> (Box2D's own rules), which are the defaults
     /// of <see cref="SurfaceMaterial.Default"/>.
     /// </summary>
-    public enum MaterialCombine
+    internal enum MaterialCombine
     {
         /// <summary>(a + b) / 2.</summary>
         Average = 0,

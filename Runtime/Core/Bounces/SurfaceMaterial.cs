@@ -14,11 +14,11 @@ namespace Touchdown
         /// <summary>Restitution (≥ 0; Unity's <c>PhysicsMaterial2D.bounciness</c>): 0 no bounce, 1 a perfect bounce. Default 0.</summary>
         public float Bounciness;
 
-        /// <summary>How friction is mixed with the other side's (Unity 6's <c>frictionCombine</c>). Default <see cref="MaterialCombine.Mean"/>.</summary>
-        public MaterialCombine FrictionCombine;
+        /// <summary>How friction is mixed with the other side's (Unity 6's <c>frictionCombine</c>). Default: the geometric mean, as Box2D.</summary>
+        internal MaterialCombine FrictionCombine;
 
-        /// <summary>How bounciness is mixed with the other side's (Unity 6's <c>bounceCombine</c>). Default <see cref="MaterialCombine.Maximum"/>.</summary>
-        public MaterialCombine BounceCombine;
+        /// <summary>How bounciness is mixed with the other side's (Unity 6's <c>bounceCombine</c>). Default: the larger of the two, as Box2D.</summary>
+        internal MaterialCombine BounceCombine;
 
         /// <summary>Unity's default material (no <c>PhysicsMaterial2D</c> assigned): friction 0.4, bounciness 0, Mean / Maximum.</summary>
         public static SurfaceMaterial Default => new SurfaceMaterial(0.4f, 0f);
@@ -42,7 +42,7 @@ namespace Touchdown
 
         /// <summary>
         /// The friction and restitution of a contact between <paramref name="a"/> and <paramref name="b"/>. Each quantity uses
-        /// the higher-priority mode of the two sides (the larger <see cref="MaterialCombine"/> value).
+        /// the higher-priority mode of the two sides (Maximum, then Minimum, Multiply, Mean, Average, as Unity 6 documents); materials made with the public constructor use Box2D's rules, friction √(a·b) and bounciness max(a, b).
         /// </summary>
         /// <param name="a">One side (the body).</param>
         /// <param name="b">The other side (the surface).</param>

@@ -5,7 +5,7 @@ namespace Touchdown
     /// with one material for every id the array does not cover or that holds an invalid material. A null array gives the
     /// same material to every surface.
     /// </summary>
-    public readonly struct SurfaceMaterialTable : ISurfaceMaterials
+    internal readonly struct SurfaceMaterialTable : ISurfaceMaterials
     {
         readonly SurfaceMaterial[] m_ById;
         readonly SurfaceMaterial m_Fallback;

@@ -11,8 +11,11 @@ namespace Touchdown
         /// <summary>Unit surface normal at the contact, pointing from the surface toward the probe.</summary>
         public readonly Vector2 Normal;
 
-        /// <summary>Probe centre at the moment of contact (world units); equals <see cref="Point"/> for an uninflated point probe. Unity's <c>RaycastHit2D.centroid</c>.</summary>
-        public readonly Vector2 Centroid;
+        /// <summary>
+        /// Where the path point (the body's centre of mass, the point the <see cref="SweepQuery"/> moves) is at the moment of
+        /// contact (world units); for an uninflated point probe without offset it equals <see cref="Point"/>.
+        /// </summary>
+        public readonly Vector2 CenterOfMass;
 
         /// <summary>Where along the sweep the contact happens: 0 at <see cref="SweepQuery.Start"/>, 1 at <see cref="SweepQuery.End"/> (Box2D/Unity convention).</summary>
         public readonly float Fraction;
@@ -26,15 +29,15 @@ namespace Touchdown
         /// <summary>Creates a hit.</summary>
         /// <param name="point">Contact point on the surface.</param>
         /// <param name="normal">Unit normal from the surface toward the probe.</param>
-        /// <param name="centroid">Probe centre at contact.</param>
+        /// <param name="centerOfMass">Path point (centre of mass) at contact.</param>
         /// <param name="fraction">Fraction of the sweep travelled at contact, in [0, 1].</param>
         /// <param name="surfaceId">Caster-chosen id of the surface.</param>
         /// <param name="startedInside">True when the probe started touching or inside the surface.</param>
-        public CastHit(Vector2 point, Vector2 normal, Vector2 centroid, float fraction, int surfaceId, bool startedInside)
+        public CastHit(Vector2 point, Vector2 normal, Vector2 centerOfMass, float fraction, int surfaceId, bool startedInside)
         {
             Point = point;
             Normal = normal;
-            Centroid = centroid;
+            CenterOfMass = centerOfMass;
             Fraction = fraction;
             SurfaceId = surfaceId;
             StartedInside = startedInside;

@@ -12,7 +12,7 @@ namespace Touchdown
     /// then constant u. A launch already faster than the terminal speed starts clamped to it.
     /// </para>
     /// </summary>
-    public readonly struct AnalyticTrajectory
+    internal readonly struct AnalyticTrajectory
     {
         readonly Vector2 m_Start;
         readonly Vector2 m_Velocity;

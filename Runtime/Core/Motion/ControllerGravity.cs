@@ -7,7 +7,7 @@ namespace Touchdown
     /// rising (moving against gravity) and another while falling, and a terminal speed along gravity.
     /// With both multipliers 1 and no terminal speed it is plain Rigidbody2D gravity.
     /// </summary>
-    public readonly struct ControllerGravity
+    internal readonly struct ControllerGravity
     {
         /// <summary>Effective gravity g = world gravity × gravityScale (world units per second²).</summary>
         public readonly Vector2 Gravity;
@@ -39,7 +39,7 @@ namespace Touchdown
             Down = magnitude > 0.0 ? new Vector2((float)(Gravity.X / magnitude), (float)(Gravity.Y / magnitude)) : Vector2.Zero;
             RiseMultiplier = settings.RiseGravityMultiplier;
             FallMultiplier = settings.FallGravityMultiplier;
-            TerminalSpeed = settings.TerminalSpeed;
+            TerminalSpeed = settings.HasTerminalSpeed ? settings.TerminalSpeed : float.PositiveInfinity;
         }
 
         /// <summary>"Up", the direction surfaces are judged against: −<see cref="Down"/>, or +Y when gravity is zero.</summary>

@@ -16,7 +16,7 @@ namespace Touchdown
     /// With c = 0 and no cap the positions have the closed form x_n = x0 + t·(v0 + g·h/2) + g·t²/2 at t = n·h.
     /// Arithmetic is in float, like the engine.
     /// </summary>
-    public struct FixedStepIntegrator
+    internal struct FixedStepIntegrator
     {
         /// <summary>Body position after <see cref="StepCount"/> steps (world units).</summary>
         public Vector2 Position;

@@ -6,7 +6,7 @@ namespace Touchdown
     /// A controller's own per-step acceleration (wind, jet packs, gravity zones ...), added to gravity at every fixed step.
     /// Implement it on a struct and pass it by <c>ref</c>: the solver takes it through a generic constraint, so it is never boxed.
     /// Applies to <see cref="MotionModel.FixedStep"/>; the closed-form models cannot follow an arbitrary acceleration and
-    /// return <see cref="LandingStatus.InvalidSettings"/> when given any hook other than <see cref="NoExtraAcceleration"/>.
+    /// return <see cref="LandingStatus.InvalidSettings"/> when given a hook.
     /// </summary>
     public interface IAccelerationHook
     {

@@ -3,7 +3,7 @@ using System.Numerics;
 namespace Touchdown
 {
     /// <summary>The hook that adds nothing: plain Rigidbody2D motion. Used by the overloads that take no hook.</summary>
-    public struct NoExtraAcceleration : IAccelerationHook
+    internal struct NoExtraAcceleration : IAccelerationHook
     {
         /// <summary>Always zero.</summary>
         /// <param name="time">Ignored.</param>

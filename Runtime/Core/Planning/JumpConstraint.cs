@@ -8,7 +8,7 @@ namespace Touchdown
     public readonly struct JumpConstraint
     {
         /// <summary>The quantity a <see cref="JumpConstraint"/> fixes.</summary>
-        public enum Quantity
+        internal enum Quantity
         {
             /// <summary>Nothing is fixed: the plan is the smallest launch speed that lands on the target.</summary>
             None = 0,
@@ -31,7 +31,7 @@ namespace Touchdown
         }
 
         /// <summary>What is fixed.</summary>
-        public Quantity Fixed { get; }
+        internal Quantity Fixed { get; }
 
         /// <summary>The fixed value: world units per second (speed), seconds (flight time) or world units (apex height); 0 for <see cref="Quantity.None"/>.</summary>
         public float Value { get; }

@@ -3,7 +3,7 @@ using System.Numerics;
 namespace Touchdown
 {
     /// <summary>
-    /// The result of <see cref="JumpPlanner.Plan{TCaster}(in LaunchState, Vector2, in JumpConstraint, in PredictionSettings, ref TCaster, float)"/>:
+    /// The result of <see cref="LandingSolver.PlanJump{TCaster}(in LaunchState, Vector2, in JumpConstraint, in PredictionSettings, ref TCaster, float)"/>:
     /// a launch velocity and the prediction it gives. A readonly value: planning never allocates. Check <see cref="Status"/> first.
     /// </summary>
     public readonly struct JumpPlan
@@ -32,7 +32,7 @@ namespace Touchdown
         /// <summary>Casts issued by every prediction of the plan (the cost inside a physics engine).</summary>
         public readonly int Casts;
 
-        /// <summary>Runs of the motion model made by the root finding (each integrates the path once, casting nothing); at most <see cref="JumpPlanner.MaxIterations"/>.</summary>
+        /// <summary>Runs of the motion model made by the root finding (each integrates the path once, casting nothing); at most 20 000.</summary>
         public readonly int Iterations;
 
         internal JumpPlan(JumpPlanStatus status, Vector2 velocity, in LandingResult landing, bool isHighArc, float miss, int casts, int iterations)

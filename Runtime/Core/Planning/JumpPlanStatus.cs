@@ -1,7 +1,7 @@
 namespace Touchdown
 {
     /// <summary>
-    /// The outcome of one jump plan (<see cref="JumpPlanner"/>). The invalid-input values mean what the prediction statuses of
+    /// The outcome of one jump plan (<c>LandingSolver.PlanJump</c>). The invalid-input values mean what the prediction statuses of
     /// the same name mean; nothing was cast for them.
     /// </summary>
     public enum JumpPlanStatus
@@ -27,7 +27,7 @@ namespace Touchdown
         /// it, the flight time is outside the searched window, the apex is below the target (or there is no gravity to have
         /// one), the flight would exceed the speed cap or the prediction window, the target has no surface there for the body to
         /// touch (it passes through the point), the corrections of the aim for the probe's extent were still closing in when
-        /// <see cref="JumpPlanner.MaxPredictionsPerArc"/> ran out, or the iteration budget ran out. When an arc through the target was tried,
+        /// the six predictions allowed per arc ran out, or the iteration budget ran out. When an arc through the target was tried,
         /// <see cref="JumpPlan.Velocity"/> and <see cref="JumpPlan.Landing"/> describe it; otherwise they are zero.
         /// </summary>
         Unreachable = 3,

@@ -18,7 +18,7 @@ namespace Touchdown
     /// arc is tried.
     /// </para>
     /// </summary>
-    public static class JumpPlanner
+    internal static class JumpPlanner
     {
         /// <summary>How close the predicted contact point must come to the target by default (world units).</summary>
         public const float DefaultTolerance = 0.01f;
@@ -137,7 +137,7 @@ namespace Touchdown
 
                 // The body's offset from its contact point, C − P, put on the target; with a free flight time, later
                 // attempts move the aim by the miss instead, which also absorbs a contact made before the aim is reached.
-                aim = attempt == 0 || timed ? target + (landing.BodyPosition - landing.Point) : aim + (target - landing.Point);
+                aim = attempt == 0 || timed ? target + (landing.CenterOfMass - landing.Point) : aim + (target - landing.Point);
                 lastError = error;
             }
             // Still closing in when the predictions ran out: not blocked, only not within the tolerance.
@@ -158,7 +158,7 @@ namespace Touchdown
             casts++;
             if (!caster.Cast(new SweepQuery(from, target, settings.ContactOffset, false, time, time), out CastHit hit) || hit.StartedInside)
                 return false;
-            offset = hit.Centroid - hit.Point;
+            offset = hit.CenterOfMass - hit.Point;
             return Vector2.Distance(hit.Point, target) <= offset.Length() && offset.Length() < k_TouchSweep;
         }
 

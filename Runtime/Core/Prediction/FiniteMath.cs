@@ -3,7 +3,7 @@ using System.Numerics;
 namespace Touchdown
 {
     /// <summary>Finiteness and range checks shared by validation code (no allocation, no exceptions).</summary>
-    public static class FiniteMath
+    internal static class FiniteMath
     {
         /// <summary>True when <paramref name="value"/> is neither NaN nor infinite.</summary>
         public static bool IsFinite(float value) => !float.IsNaN(value) && !float.IsInfinity(value);

@@ -15,15 +15,18 @@ namespace Touchdown
         /// <summary>Contact point on the surface (world units).</summary>
         public readonly Vector2 Point;
 
-        /// <summary>Probe centre at contact (world units): where the body is when it lands (Unity's <c>RaycastHit2D.centroid</c>).</summary>
-        public readonly Vector2 BodyPosition;
+        /// <summary>
+        /// Where the body's centre of mass (the point <see cref="LaunchState.Position"/> describes) is at contact (world units).
+        /// The Unity layer's <c>LandingPrediction.BodyPosition</c> is the Rigidbody2D's position derived from it.
+        /// </summary>
+        public readonly Vector2 CenterOfMass;
 
         /// <summary>Unit surface normal at the contact, pointing from the surface toward the body.</summary>
         public readonly Vector2 Normal;
 
         /// <summary>
         /// Seconds from the prediction start to the contact: ((i − 1) + fraction)·step, refined in the analytic model. In
-        /// <see cref="MotionModel.FixedStep"/> the instant the engine has the body at <see cref="BodyPosition"/> when it
+        /// <see cref="MotionModel.FixedStep"/> the instant the engine has the body at <see cref="CenterOfMass"/> when it
         /// registers the contact: where its time-of-impact sweep stops within step i, or (i − 1)·step for a contact found at
         /// the pose a step ended at (<see cref="CollisionDetection"/>).
         /// </summary>
@@ -48,7 +51,7 @@ namespace Touchdown
         /// <summary>Ground, wall or ceiling, from <see cref="SurfaceAngle"/> and <see cref="PredictionSettings.MaxGroundAngle"/>.</summary>
         public readonly SurfaceKind Surface;
 
-        /// <summary>Casts this prediction issued (its real cost inside Unity). Never above <see cref="PredictionLimits.MaxCasts"/>.</summary>
+        /// <summary>Casts this prediction issued (its real cost inside Unity). Never above 4 × the steps searched + 64.</summary>
         public readonly int CastCount;
 
         /// <summary>The caster's opaque id of the surface hit (the Unity layer maps it to the Collider2D); 0 when nothing was hit.</summary>
@@ -56,19 +59,19 @@ namespace Touchdown
 
         /// <summary>
         /// Fixed-step model, continuous collision: true when the engine registers the contact in the time-of-impact phase
-        /// of <see cref="Step"/> (the body stopped inside the step at <see cref="BodyPosition"/>), false when the collide
+        /// of <see cref="Step"/> (the body stopped inside the step at <see cref="CenterOfMass"/>), false when the collide
         /// phase registers it at the pose the previous step ended at (see <see cref="EngineContact"/>). False in the other models.
         /// </summary>
         internal readonly bool TimeOfImpact;
 
         internal LandingResult(
-            LandingStatus status, Vector2 point, Vector2 bodyPosition, Vector2 normal, float time, int step,
+            LandingStatus status, Vector2 point, Vector2 centerOfMass, Vector2 normal, float time, int step,
             Vector2 impactVelocity, float surfaceAngle, SurfaceKind surface, int castCount, int surfaceId,
             bool timeOfImpact = false)
         {
             Status = status;
             Point = point;
-            BodyPosition = bodyPosition;
+            CenterOfMass = centerOfMass;
             Normal = normal;
             Time = time;
             Step = step;

@@ -70,7 +70,7 @@ namespace Touchdown
                             path.Add(positions[i]);
                         if (!InsideWorld(hit))
                             return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
-                        path.Add(hit.Centroid);
+                        path.Add(hit.CenterOfMass);
                         return Contact(hit, time, done + segment + 1 + block.Delay, velocities[segment + 1], gravity, settings, block.Casts,
                             block.TimeOfImpact);
                     }
@@ -135,7 +135,7 @@ namespace Touchdown
                             path.Add(positions[i]);
                         if (!InsideWorld(hit))
                             return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
-                        path.Add(hit.Centroid);
+                        path.Add(hit.CenterOfMass);
                         return Contact(hit, time, done + segment + 1, curve.VelocityAt(time), gravity, settings, block.Casts);
                     }
                     for (int i = 1; i <= n; i++)
@@ -151,7 +151,7 @@ namespace Touchdown
 
         /// <summary>A contact beyond <see cref="PredictionLimits.MaxCoordinate"/> (a path just inside the limit touching something just outside) is <see cref="LandingStatus.LeftWorld"/>, like the path itself.</summary>
         static bool InsideWorld(in CastHit hit) =>
-            FiniteMath.IsWithin(hit.Centroid, PredictionLimits.MaxCoordinate) && FiniteMath.IsWithin(hit.Point, PredictionLimits.MaxCoordinate);
+            FiniteMath.IsWithin(hit.CenterOfMass, PredictionLimits.MaxCoordinate) && FiniteMath.IsWithin(hit.Point, PredictionLimits.MaxCoordinate);
 
         /// <summary>Turns the caster's hit into a result: a contact at time 0 is <see cref="LandingStatus.StartedInside"/>; later it is a landing.</summary>
         static LandingResult Contact(in CastHit hit, float time, int step, Vector2 velocity, in ControllerGravity gravity,
@@ -165,7 +165,7 @@ namespace Touchdown
             float angle = SurfaceClassifier.AngleFromUp(normal, gravity.Up);
             return new LandingResult(
                 atLaunch ? LandingStatus.StartedInside : LandingStatus.Landed,
-                hit.Point, hit.Centroid, normal, atLaunch ? 0f : time, step, velocity, angle,
+                hit.Point, hit.CenterOfMass, normal, atLaunch ? 0f : time, step, velocity, angle,
                 SurfaceClassifier.Classify(angle, settings.MaxGroundAngle), casts, hit.SurfaceId, timeOfImpact && !atLaunch);
         }
     }

@@ -47,7 +47,7 @@ namespace Touchdown
         /// <param name="launch">The state at the start of the prediction.</param>
         /// <param name="settings">Model, step, limits and gravity tweaks.</param>
         /// <param name="caster">Sweeps the probe against the world.</param>
-        /// <param name="hook">Extra acceleration per step. With the analytic or paper model any hook other than <see cref="NoExtraAcceleration"/> gives <see cref="LandingStatus.InvalidSettings"/>.</param>
+        /// <param name="hook">Extra acceleration per step. With the analytic or paper model a hook gives <see cref="LandingStatus.InvalidSettings"/> (their closed forms cannot follow it).</param>
         /// <param name="path">Caller-owned buffer for the path (may be empty).</param>
         /// <param name="pathCount">How many points were written.</param>
         /// <param name="pathTruncated">True when the buffer filled before the path ended.</param>

@@ -24,7 +24,7 @@ namespace Touchdown
         /// <summary>Velocity and effective gravity are both zero and no custom acceleration is given: the body never moves, so it never lands.</summary>
         Stationary = 4,
 
-        /// <summary>The launch state holds a NaN or infinite value, or a magnitude beyond <see cref="PredictionLimits.MaxCoordinate"/> / <see cref="PredictionLimits.MaxSpeed"/>. Nothing was cast.</summary>
+        /// <summary>The launch state holds a NaN or infinite value, or a position beyond 10⁷ world units or a speed beyond 10⁶ world units per second. Nothing was cast.</summary>
         InvalidLaunch = 5,
 
         /// <summary>The settings failed <see cref="PredictionSettings.Validate"/> (time step, step limit, offsets ...). Nothing was cast.</summary>
@@ -33,7 +33,7 @@ namespace Touchdown
         /// <summary>The caster cannot sweep the requested probe shape (for example a box probe against a caster that only supports rays and circles). Never a wrong answer.</summary>
         UnsupportedProbe = 7,
 
-        /// <summary>The trajectory left the representable world (a coordinate beyond <see cref="PredictionLimits.MaxCoordinate"/>) before anything was hit, or the contact itself lies beyond it.</summary>
+        /// <summary>The trajectory left the representable world (a coordinate beyond 10⁷ world units) before anything was hit, or the contact itself lies beyond it.</summary>
         LeftWorld = 8,
     }
 }

@@ -9,7 +9,7 @@ namespace Touchdown
     /// </summary>
     public readonly struct LaunchState
     {
-        /// <summary>Position of the probe's centre (world units). For a Rigidbody2D, its world centre of mass.</summary>
+        /// <summary>Where the body's centre of mass starts (world units): the point the path follows and every result reports as <see cref="LandingResult.CenterOfMass"/>. For a Rigidbody2D, its <c>worldCenterOfMass</c>.</summary>
         public readonly Vector2 Position;
 
         /// <summary>Linear velocity (world units per second).</summary>
@@ -43,9 +43,9 @@ namespace Touchdown
         public Vector2 EffectiveGravity => Gravity * GravityScale;
 
         /// <summary>
-        /// True when every value is finite, within <see cref="PredictionLimits.MaxCoordinate"/> and
-        /// <see cref="PredictionLimits.MaxSpeed"/>, and the damping is not negative. A prediction from an invalid state
-        /// returns <see cref="LandingStatus.InvalidLaunch"/> without casting.
+        /// True when every value is finite, the position within 10⁷ world units, the velocity within 10⁶ world units per second,
+        /// the effective gravity within 10⁶ world units per second², and the damping in [0, 10⁶]. A prediction from an invalid
+        /// state returns <see cref="LandingStatus.InvalidLaunch"/> without casting.
         /// </summary>
         public bool IsValid =>
             FiniteMath.IsWithin(Position, PredictionLimits.MaxCoordinate)

@@ -4,7 +4,7 @@ namespace Touchdown
     /// Every limit the predictor enforces, in one place. The Unity inspector's <c>[Min]</c>/<c>[Range]</c> attributes
     /// and <see cref="PredictionSettings.Validate"/> both use these, so the two can never disagree.
     /// </summary>
-    public static class PredictionLimits
+    internal static class PredictionLimits
     {
         /// <summary>Smallest time step accepted (seconds).</summary>
         public const float MinTimeStep = 1e-4f;

@@ -4,7 +4,7 @@ using System.Numerics;
 namespace Touchdown
 {
     /// <summary>Classifies a surface normal as ground, wall or ceiling relative to "up".</summary>
-    public static class SurfaceClassifier
+    internal static class SurfaceClassifier
     {
         /// <summary>Angle between <paramref name="normal"/> and <paramref name="up"/> in degrees, [0, 180]; 0 for a zero or non-finite normal.</summary>
         /// <param name="normal">Surface normal (any length).</param>

@@ -66,7 +66,7 @@ namespace Touchdown.Tests
                 else
                 {
                     var mover = new TerrainMover(Terrain(random), new Vector2(Pick(random, -3f, 3f), Pick(random, -3f, 3f)),
-                        probe.Kind == ProbeKind.Circle ? (float)(random.NextDouble() * 60.0 - 30.0) : 0f, Vector2.Zero, 100);
+                        probe.Kind == CastShape.Circle ? (float)(random.NextDouble() * 60.0 - 30.0) : 0f, Vector2.Zero, 100);
                     if (!mover.IsValid)
                         mover = new TerrainMover(mover.World, Vector2.One);
                     var caster = new MovingTerrainCaster<ReferenceCaster>(new ReferenceCaster(world, probe), probe, new[] { mover });

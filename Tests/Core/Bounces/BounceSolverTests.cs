@@ -66,7 +66,7 @@ namespace Touchdown.Tests
                 Assert.That(c.ResolvedStep, Is.EqualTo(c.Contact.Step), which);
                 Assert.That(c.TimeOfImpact, Is.EqualTo(timeOfImpact), which);
                 Assert.That(c.Contact.Time, Is.EqualTo(stepsDone * h + engine.Time).Within(1e-4), which);
-                Assert.That(c.Contact.BodyPosition.Y, Is.EqualTo(engine.Y).Within(1e-4), which);
+                Assert.That(c.Contact.CenterOfMass.Y, Is.EqualTo(engine.Y).Within(1e-4), which);
                 Assert.That(c.Contact.ImpactVelocity.Y, Is.EqualTo(engine.VY).Within(1e-3), which);
                 start = c.PositionAfter;
                 velocity = c.VelocityAfter;
@@ -92,7 +92,7 @@ namespace Touchdown.Tests
                 Assert.That(contacts[k].Contact.ImpactVelocity.Y, Is.EqualTo(-v).Within(2e-3 * v), $"impact speed of contact {k + 1}");
                 Assert.That(contacts[k].VelocityAfter.Y, Is.EqualTo(e * v).Within(2e-3 * v), $"speed after contact {k + 1}");
                 Assert.That(contacts[k].Contact.Time, Is.EqualTo(t).Within(1e-3), $"time of contact {k + 1}");
-                Assert.That(contacts[k].Contact.BodyPosition.Y, Is.EqualTo(r).Within(1e-3));
+                Assert.That(contacts[k].Contact.CenterOfMass.Y, Is.EqualTo(r).Within(1e-3));
                 Assert.That(contacts[k].Bounced, Is.True);
                 t += 2.0 * e * v / k_G; // the rebound flight up and down at speed e·v
                 v *= e;
@@ -260,7 +260,7 @@ namespace Touchdown.Tests
             for (int k = 0; k < 3; k++)
             {
                 Assert.That(contacts[k].PathIndex, Is.GreaterThan(previous), $"contact {k + 1}");
-                Assert.That(path[contacts[k].PathIndex], Is.EqualTo(contacts[k].Contact.BodyPosition), $"contact {k + 1}");
+                Assert.That(path[contacts[k].PathIndex], Is.EqualTo(contacts[k].Contact.CenterOfMass), $"contact {k + 1}");
                 previous = contacts[k].PathIndex;
             }
             Assert.That(count, Is.EqualTo(contacts[2].PathIndex + 1), "the path ends at the last touch");

@@ -77,12 +77,15 @@ namespace Touchdown.Tests
             Assert.That(restitution, Is.EqualTo(0.7f));
         }
 
-        [TestCase(MaterialCombine.Average, MaterialCombine.Maximum, 0.9f)]
-        [TestCase(MaterialCombine.Minimum, MaterialCombine.Multiply, 0.1f)]
-        [TestCase(MaterialCombine.Multiply, MaterialCombine.Mean, 0.09f)]
-        [TestCase(MaterialCombine.Average, MaterialCombine.Average, 0.5f)]
-        public void Combine_DifferentModes_UsesTheHigherPriority(MaterialCombine a, MaterialCombine b, float expected)
+        // Modes by their Unity 6 values (Average 0, Mean 1, Multiply 2, Minimum 3, Maximum 4); the enum is internal.
+        [TestCase(0, 4, 0.9f)]
+        [TestCase(3, 2, 0.1f)]
+        [TestCase(2, 1, 0.09f)]
+        [TestCase(0, 0, 0.5f)]
+        public void Combine_DifferentModes_UsesTheHigherPriority(int modeA, int modeB, float expected)
         {
+            var a = (MaterialCombine)modeA;
+            var b = (MaterialCombine)modeB;
             var first = new SurfaceMaterial(0.9f, 0.9f) { FrictionCombine = a, BounceCombine = a };
             var second = new SurfaceMaterial(0.1f, 0.1f) { FrictionCombine = b, BounceCombine = b };
             SurfaceMaterial.Combine(first, second, out float friction, out float restitution);

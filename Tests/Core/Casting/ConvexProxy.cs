@@ -34,11 +34,11 @@ namespace Touchdown.Tests.Casting
             float hx = 0.5f * probe.Size.X, hy = 0.5f * probe.Size.Y;
             switch (probe.Kind)
             {
-                case ProbeKind.Circle:
+                case CastShape.Circle:
                     return new ConvexProxy(probe.Radius + inflation, c);
-                case ProbeKind.Box:
+                case CastShape.Box:
                     return new ConvexProxy(inflation, c + new Vector2(-hx, -hy), c + new Vector2(hx, -hy), c + new Vector2(hx, hy), c + new Vector2(-hx, hy));
-                case ProbeKind.Capsule:
+                case CastShape.Capsule:
                     float a = Math.Max(0f, hy - hx);
                     return new ConvexProxy(hx + inflation, c + new Vector2(0f, -a), c + new Vector2(0f, a));
                 default:

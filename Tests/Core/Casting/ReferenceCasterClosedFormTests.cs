@@ -160,7 +160,7 @@ namespace Touchdown.Tests.Casting
             Assert.That(h.StartedInside, Is.False);
             Assert.That(h.SurfaceId, Is.EqualTo(id));
             Assert.That(h.Fraction, Is.EqualTo(c.Fraction).Within(k_Tolerance / (c.End - c.Start).Length()));
-            Assert.That(Vector2.Distance(h.Centroid, c.Centroid), Is.LessThan(k_Tolerance), "centroid");
+            Assert.That(Vector2.Distance(h.CenterOfMass, c.CenterOfMass), Is.LessThan(k_Tolerance), "centroid");
             Assert.That(Vector2.Distance(h.Normal, c.Normal), Is.LessThan(k_Tolerance), "normal");
             Assert.That(Vector2.Distance(h.Point, c.Point), Is.LessThan(k_Tolerance), "point");
         }

@@ -113,14 +113,14 @@ namespace Touchdown.Tests.Casting
 
                 hits++;
                 ConvexProxy shape = m_Shapes[h.SurfaceId - 1];
-                ConvexProxy body = ConvexProxy.Probe(probe, h.Centroid, inflation);
+                ConvexProxy body = ConvexProxy.Probe(probe, h.CenterOfMass, inflation);
                 Assert.That(h.StartedInside, Is.False, $"query {q}");
                 Assert.That(Math.Abs(ConvexProxy.Gap(body, shape)), Is.LessThan(k_Touch), $"query {q}: not touching at the contact");
                 Assert.That(shape.SurfaceDistance(h.Point), Is.LessThan(k_Touch), $"query {q}: point off the surface");
                 Assert.That(body.SurfaceDistance(h.Point), Is.LessThan(k_Touch), $"query {q}: point off the probe");
                 Assert.That(h.Normal.Length(), Is.EqualTo(1f).Within(1e-5f));
                 Assert.That(Vector2.Dot(h.Normal, d), Is.LessThan(0f), $"query {q}: normal does not oppose the motion");
-                Assert.That(Vector2.Distance(h.Centroid, s + h.Fraction * d), Is.LessThan(1e-4f), $"query {q}: centroid off the sweep");
+                Assert.That(Vector2.Distance(h.CenterOfMass, s + h.Fraction * d), Is.LessThan(1e-4f), $"query {q}: centroid off the sweep");
             }
 
             Assert.That(hits, Is.GreaterThan(100));

@@ -42,7 +42,7 @@ namespace Touchdown.Tests.Casting
                 Assert.That(hit, Is.EqualTo(!double.IsNaN(t) && t <= 1.0), $"case {q}");
                 if (hit)
                 {
-                    double ex = s.X + t * ((double)e.X - s.X) - h.Centroid.X, ey = s.Y + t * ((double)e.Y - s.Y) - h.Centroid.Y;
+                    double ex = s.X + t * ((double)e.X - s.X) - h.CenterOfMass.X, ey = s.Y + t * ((double)e.Y - s.Y) - h.CenterOfMass.Y;
                     worst = Math.Max(worst, Math.Sqrt(ex * ex + ey * ey));
                     checkedHits++;
                 }

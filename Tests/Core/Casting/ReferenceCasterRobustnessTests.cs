@@ -56,7 +56,7 @@ namespace Touchdown.Tests.Casting
             bool hit = caster.Cast(new SweepQuery(new Vector2(5e7f, 9e8f), new Vector2(5e7f, -9e8f), 0f, false), out CastHit h);
 
             Assert.That(hit, Is.True);
-            Assert.That(FiniteMath.IsFinite(h.Point) && FiniteMath.IsFinite(h.Centroid) && FiniteMath.IsFinite(h.Normal), Is.True);
+            Assert.That(FiniteMath.IsFinite(h.Point) && FiniteMath.IsFinite(h.CenterOfMass) && FiniteMath.IsFinite(h.Normal), Is.True);
             Assert.That(h.Fraction, Is.EqualTo(0.5f).Within(1e-6f));
             Assert.That(h.Normal.Y, Is.EqualTo(1f).Within(1e-6f));
         }

@@ -139,7 +139,7 @@ namespace Touchdown.Tests.Casting
             bool hit = caster.Cast(new SweepQuery(new Vector2(0.3f, 100f), new Vector2(0.3f, -100f), 0f, false), out CastHit h);
 
             Assert.That(hit, Is.True);
-            Assert.That(h.Centroid.Y, Is.EqualTo(0.001f).Within(1e-4f));
+            Assert.That(h.CenterOfMass.Y, Is.EqualTo(0.001f).Within(1e-4f));
             Assert.That(h.Normal.Y, Is.EqualTo(1f).Within(k_Tolerance));
         }
 
@@ -153,7 +153,7 @@ namespace Touchdown.Tests.Casting
             bool hit = caster.Cast(new SweepQuery(new Vector2(0.9f, 50f), new Vector2(0.9f, -50f), 0f, false), out CastHit h);
 
             Assert.That(hit, Is.True);
-            Assert.That(h.Centroid.Y, Is.EqualTo(0.501f).Within(1e-4f));
+            Assert.That(h.CenterOfMass.Y, Is.EqualTo(0.501f).Within(1e-4f));
         }
 
         [Test]
@@ -233,7 +233,7 @@ namespace Touchdown.Tests.Casting
             bool hit = caster.Cast(new SweepQuery(new Vector2(0f, 0f), new Vector2(8f, 0f), 0f, false), out CastHit h);
 
             Assert.That(hit, Is.True);
-            Assert.That(h.Centroid.X, Is.EqualTo(3.5f).Within(k_Tolerance));
+            Assert.That(h.CenterOfMass.X, Is.EqualTo(3.5f).Within(k_Tolerance));
             Assert.That(h.Normal.X, Is.EqualTo(-1f).Within(k_Tolerance));
             Assert.That(Vector2.Distance(h.Point, new Vector2(4f, 0f)), Is.LessThan(k_Tolerance));
         }

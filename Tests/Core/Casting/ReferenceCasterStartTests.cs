@@ -28,7 +28,7 @@ namespace Touchdown.Tests.Casting
             Assert.That(h.Normal.Y, Is.EqualTo(1f).Within(k_Tolerance));
             Assert.That(h.Point.X, Is.EqualTo(1f).Within(k_Tolerance));
             Assert.That(h.Point.Y, Is.EqualTo(0f).Within(k_Tolerance));
-            Assert.That(h.Centroid, Is.EqualTo(new Vector2(1f, 0.5f)));
+            Assert.That(h.CenterOfMass, Is.EqualTo(new Vector2(1f, 0.5f)));
         }
 
         [Test]
@@ -76,7 +76,7 @@ namespace Touchdown.Tests.Casting
             Assert.That(hit, Is.True);
             Assert.That(h.SurfaceId, Is.EqualTo(ceiling));
             Assert.That(h.StartedInside, Is.False);
-            Assert.That(h.Centroid.Y, Is.EqualTo(3f).Within(k_Tolerance));
+            Assert.That(h.CenterOfMass.Y, Is.EqualTo(3f).Within(k_Tolerance));
             Assert.That(h.Normal.Y, Is.EqualTo(-1f).Within(k_Tolerance));
         }
 
@@ -148,7 +148,7 @@ namespace Touchdown.Tests.Casting
                     float lift = 0.5f + (float)(random.NextDouble() - 0.5) * 4e-6f; // the rounding radius ± noise
                     Vector2 foot = new Vector2(x, 0.3f * x + 37.3f);
                     // The capsule's bottom cap centre sits 0.5 below its body centre.
-                    Vector2 start = foot + lift * up + (probe.Kind == ProbeKind.Capsule ? new Vector2(0f, 0.5f) : Vector2.Zero);
+                    Vector2 start = foot + lift * up + (probe.Kind == CastShape.Capsule ? new Vector2(0f, 0.5f) : Vector2.Zero);
 
                     bool hit = caster.Cast(new SweepQuery(start, start + new Vector2(0.2f, -3f), 0f, false), out CastHit h);
 

@@ -120,7 +120,7 @@ namespace Touchdown.Tests.Casting
                 {
                     hits++;
                     Vector2 expectedCentroid = s + (float)expected * (e - s);
-                    Assert.That(Vector2.Distance(h.Centroid, expectedCentroid), Is.LessThan(k_PointTolerance), $"query {q}");
+                    Assert.That(Vector2.Distance(h.CenterOfMass, expectedCentroid), Is.LessThan(k_PointTolerance), $"query {q}");
                     Assert.That(h.SurfaceId, Is.EqualTo(expectedId), $"query {q}");
                 }
             }

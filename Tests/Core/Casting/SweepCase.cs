@@ -50,6 +50,6 @@ namespace Touchdown.Tests.Casting
         public Vector2 Point { get; }
 
         /// <summary>Expected probe centre at contact.</summary>
-        public Vector2 Centroid => new Vector2((float)(Start.X + Fraction * (End.X - Start.X)), (float)(Start.Y + Fraction * (End.Y - Start.Y)));
+        public Vector2 CenterOfMass => new Vector2((float)(Start.X + Fraction * (End.X - Start.X)), (float)(Start.Y + Fraction * (End.Y - Start.Y)));
     }
 }

@@ -44,7 +44,7 @@ namespace Touchdown.Tests
             double t = (-rise + Math.Sqrt(rise * rise + 2.0 * k_G * (y0 - r))) / k_G;
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
             Assert.That(result.Time, Is.EqualTo(t).Within(1e-4));
-            Assert.That(result.BodyPosition.Y, Is.EqualTo(rise * t + r).Within(1e-3));
+            Assert.That(result.CenterOfMass.Y, Is.EqualTo(rise * t + r).Within(1e-3));
             Assert.That(result.Point.Y, Is.EqualTo(rise * t).Within(1e-3));
             Assert.That(result.Normal.Y, Is.EqualTo(1f).Within(1e-5f));
         }
@@ -73,7 +73,7 @@ namespace Touchdown.Tests
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
             Assert.That(result.Step, Is.EqualTo(step));
             Assert.That(result.Time, Is.EqualTo(time).Within(1e-5));
-            Assert.That(result.BodyPosition.Y, Is.EqualTo(u * time + r + gap).Within(1e-4), "the body, the gap the rule says above the platform then");
+            Assert.That(result.CenterOfMass.Y, Is.EqualTo(u * time + r + gap).Within(1e-4), "the body, the gap the rule says above the platform then");
         }
 
         [Test]

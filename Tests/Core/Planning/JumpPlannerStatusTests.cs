@@ -98,7 +98,7 @@ namespace Touchdown.Tests
             JumpPlan plan = JumpPlanner.Plan(launch, k_Target, JumpConstraint.Speed(4f), PredictionSettings.Default, ref caster);
             Assert.That(plan.Status, Is.EqualTo(JumpPlanStatus.Found));
             // A straight line: the direction from the launch to where the circle's centre touches.
-            Vector2 direction = Vector2.Normalize(plan.Landing.BodyPosition - k_Launch);
+            Vector2 direction = Vector2.Normalize(plan.Landing.CenterOfMass - k_Launch);
             Assert.That(Vector2.Dot(Vector2.Normalize(plan.Velocity), direction), Is.EqualTo(1f).Within(1e-5));
             Assert.That(plan.Velocity.Length(), Is.EqualTo(4f).Within(1e-3));
         }

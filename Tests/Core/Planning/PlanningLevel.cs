@@ -71,7 +71,7 @@ namespace Touchdown.Tests
                 double a = -g * (vy > 0 ? s.RiseGravityMultiplier : s.FallGravityMultiplier);
                 vx /= 1 + h * c;
                 vy = (vy + h * a) / (1 + h * c);
-                if (-vy > s.TerminalSpeed) vy = -s.TerminalSpeed;
+                if (s.TerminalSpeed > 0f && -vy > s.TerminalSpeed) vy = -s.TerminalSpeed; // 0 = no cap
                 double speed = Math.Sqrt(vx * vx + vy * vy);
                 if (speed > s.MaxTranslationSpeed) { vx *= s.MaxTranslationSpeed / speed; vy *= s.MaxTranslationSpeed / speed; }
                 y += h * vy;

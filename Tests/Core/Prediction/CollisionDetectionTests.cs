@@ -40,7 +40,7 @@ namespace Touchdown.Tests
             Assert.That(r.Status, Is.EqualTo(LandingStatus.Landed));
             Assert.That(r.Step, Is.EqualTo(6));
             Assert.That(r.Time, Is.EqualTo(5 * k_H).Within(1e-6));
-            Assert.That(r.BodyPosition.Y, Is.EqualTo(0.008f).Within(1e-5f));
+            Assert.That(r.CenterOfMass.Y, Is.EqualTo(0.008f).Within(1e-5f));
         }
 
         [Test]
@@ -50,7 +50,7 @@ namespace Touchdown.Tests
             LandingResult r = DropOntoFlatGround(0.103f, CollisionDetection.Continuous);
             Assert.That(r.Step, Is.EqualTo(5));
             Assert.That(r.Time, Is.EqualTo((4 + 0.018 / 0.02) * k_H).Within(1e-6));
-            Assert.That(r.BodyPosition.Y, Is.EqualTo(0.005f).Within(1e-5f));
+            Assert.That(r.CenterOfMass.Y, Is.EqualTo(0.005f).Within(1e-5f));
         }
 
         [Test]
@@ -59,7 +59,7 @@ namespace Touchdown.Tests
             LandingResult r = DropOntoFlatGround(0.103f, CollisionDetection.Discrete);
             Assert.That(r.Step, Is.EqualTo(6));
             Assert.That(r.Time, Is.EqualTo(5 * k_H).Within(1e-6));
-            Assert.That(r.BodyPosition.Y, Is.EqualTo(0.003f).Within(1e-5f));
+            Assert.That(r.CenterOfMass.Y, Is.EqualTo(0.003f).Within(1e-5f));
         }
 
         [TestCase(CollisionDetection.Continuous, 1, 4)]

@@ -48,8 +48,8 @@ namespace Touchdown.Tests
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
             Assert.That(result.Step, Is.EqualTo(expected.Step), "the physics step in which Box2D registers the contact");
             Assert.That(result.Time, Is.EqualTo(expected.Time).Within(2e-5));
-            Assert.That(result.BodyPosition.X, Is.EqualTo(expected.X).Within(1e-3));
-            Assert.That(result.BodyPosition.Y, Is.EqualTo(expected.Y).Within(1e-4), "the TOI stop height, or the pose the collide phase sees");
+            Assert.That(result.CenterOfMass.X, Is.EqualTo(expected.X).Within(1e-3));
+            Assert.That(result.CenterOfMass.Y, Is.EqualTo(expected.Y).Within(1e-4), "the TOI stop height, or the pose the collide phase sees");
             Assert.That(result.ImpactVelocity.Y, Is.EqualTo(expected.VY).Within(1e-3));
         }
 
@@ -164,7 +164,7 @@ namespace Touchdown.Tests
             var result = LandingSolver.Predict(launch, Settings(), ref caster, ref hook, Span<Vector2>.Empty, out _, out _);
             var expected = Reference.Box2DOnFlatGround(launch.Position, launch.Velocity, k_Gravity + new Vector2(2f, 0f), k_H, 0, k_Skin, 0, 2000);
             Assert.That(result.Step, Is.EqualTo(expected.Step));
-            Assert.That(result.BodyPosition.X, Is.EqualTo(expected.X).Within(1e-3));
+            Assert.That(result.CenterOfMass.X, Is.EqualTo(expected.X).Within(1e-3));
             Assert.That(hook.Calls, Is.GreaterThanOrEqualTo(expected.Step), "the hook is used in place (by ref), once per simulated step");
         }
 

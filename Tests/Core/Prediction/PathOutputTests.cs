@@ -22,7 +22,7 @@ namespace Touchdown.Tests
             Assert.That(truncated, Is.False);
             Assert.That(count, Is.EqualTo(result.Step + 1));
             Assert.That(path[0], Is.EqualTo(launch.Position));
-            Assert.That(path[count - 1], Is.EqualTo(result.BodyPosition));
+            Assert.That(path[count - 1], Is.EqualTo(result.CenterOfMass));
             // Independent recurrence for the intermediate points (no damping): y_n = 2 − g·h²·n(n+1)/2.
             for (int n = 1; n < count - 1; n++)
                 Assert.That(path[n].Y, Is.EqualTo(2 - 9.81 * 0.02 * 0.02 * n * (n + 1) / 2).Within(1e-4));

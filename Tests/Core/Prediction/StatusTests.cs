@@ -159,9 +159,36 @@ namespace Touchdown.Tests
             Expect(SettingsProblem.MaxTranslationSpeed, b => b.Value.MaxTranslationSpeed = 0f);
             Expect(SettingsProblem.MaxGroundAngle, b => b.Value.MaxGroundAngle = 95f);
             Expect(SettingsProblem.RefinementTolerance, b => b.Value.RefinementTolerance = 0f);
-            Expect(SettingsProblem.TerminalSpeed, b => b.Value.TerminalSpeed = 0f);
+            Expect(SettingsProblem.TerminalSpeed, b => b.Value.TerminalSpeed = -1f);
+            Expect(SettingsProblem.TerminalSpeed, b => b.Value.TerminalSpeed = float.NaN);
+            Expect(SettingsProblem.None, b => b.Value.TerminalSpeed = float.PositiveInfinity);
             Expect(SettingsProblem.GravityMultiplier, b => b.Value.FallGravityMultiplier = -1f);
             Expect(SettingsProblem.GravityMultiplier, b => b.Value.RiseGravityMultiplier = float.NaN);
+            Expect(SettingsProblem.MaxContacts, b => b.Value.MaxContacts = 0);
+            Expect(SettingsProblem.MaxContacts, b => b.Value.MaxContacts = 1001);
+            Expect(SettingsProblem.BounceThreshold, b => b.Value.BounceThreshold = -0.5f);
+            Expect(SettingsProblem.BounceThreshold, b => b.Value.BounceThreshold = float.PositiveInfinity);
+            Expect(SettingsProblem.BodyMaterial, b => b.Value.BodyMaterial = new SurfaceMaterial(float.NaN, 0f));
+            Expect(SettingsProblem.BodyMaterial, b => b.Value.BodyMaterial = new SurfaceMaterial(0.4f, -1f));
+        }
+
+        [Test]
+        public void TerminalSpeed_ZeroAndInfinity_BothMeanNoCap()
+        {
+            // A long fall: with no cap the speed grows as g·t, which any finite cap would stop.
+            var launch = new LaunchState(new Vector2(0f, 200f), Vector2.Zero, k_Down);
+            PredictionSettings none = PredictionSettings.Default, infinite = PredictionSettings.Default, capped = PredictionSettings.Default;
+            infinite.TerminalSpeed = float.PositiveInfinity;
+            capped.TerminalSpeed = 20f;
+
+            LandingResult a = Predict(launch, none), b = Predict(launch, infinite), c = Predict(launch, capped);
+
+            Assert.That(PredictionSettings.Default.TerminalSpeed, Is.EqualTo(0f), "the default is 'none'");
+            Assert.That(a.Status, Is.EqualTo(LandingStatus.Landed));
+            Assert.That(a.Time, Is.EqualTo(b.Time), "0 and +∞ describe the same uncapped fall");
+            Assert.That(a.ImpactVelocity, Is.EqualTo(b.ImpactVelocity));
+            Assert.That(-a.ImpactVelocity.Y, Is.GreaterThan(50f), "uncapped: about √(2·9.81·200) ≈ 62.6");
+            Assert.That(-c.ImpactVelocity.Y, Is.LessThanOrEqualTo(20f + 1e-3f), "a finite cap holds");
         }
 
         sealed class PredictionSettingsBox

@@ -4,7 +4,7 @@ namespace Touchdown
 {
     /// <summary>
     /// How fast the surface under a contact moves: implemented by casters of moving terrain
-    /// (<see cref="MovingTerrainCaster{TStatic}"/>) so that contacts are solved on the velocity relative to the surface.
+    /// (the headless scenarios' moving terrain, the Unity layer's moving platforms, or your own) so that contacts are solved on the velocity relative to the surface.
     /// Implementations must not allocate or throw.
     /// </summary>
     public interface ISurfaceMotion

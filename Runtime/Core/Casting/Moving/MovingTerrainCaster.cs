@@ -26,7 +26,7 @@ namespace Touchdown
     /// </para>
     /// </summary>
     /// <typeparam name="TStatic">The caster of the static world; a struct is held in place, never boxed.</typeparam>
-    public struct MovingTerrainCaster<TStatic> : ISegmentCaster, ISurfaceMotion
+    internal struct MovingTerrainCaster<TStatic> : ISegmentCaster, ISurfaceMotion
         where TStatic : ISegmentCaster
     {
         /// <summary>Largest shape error accepted from freezing a rotating mover's angle over a piece of segment (world units).</summary>
@@ -55,7 +55,7 @@ namespace Touchdown
             m_Movers = movers.ToArray();
             m_Casters = new ReferenceCaster[movers.Length];
             m_Reach = new float[movers.Length];
-            bool rotationInvariant = probe.Kind == ProbeKind.Point || probe.Kind == ProbeKind.Circle;
+            bool rotationInvariant = probe.Kind == CastShape.Ray || probe.Kind == CastShape.Circle;
             bool supported = true;
             for (int i = 0; i < m_Movers.Length; i++)
             {

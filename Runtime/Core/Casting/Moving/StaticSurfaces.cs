@@ -3,7 +3,7 @@ using System.Numerics;
 namespace Touchdown
 {
     /// <summary>The <see cref="ISurfaceMotion"/> of a world where nothing moves: every surface velocity is zero.</summary>
-    public struct StaticSurfaces : ISurfaceMotion
+    internal struct StaticSurfaces : ISurfaceMotion
     {
         /// <summary>Always zero.</summary>
         /// <param name="surfaceId">Ignored.</param>

@@ -12,7 +12,7 @@ namespace Touchdown
     /// </code>
     /// as a Box2D kinematic body with these velocities moves (its position advances h·u and its angle h·ω per step).
     /// </summary>
-    public readonly struct TerrainMover
+    internal readonly struct TerrainMover
     {
         /// <summary>The mover's shapes at their pose at the prediction start (world units).</summary>
         public readonly ReferenceWorld World;

@@ -31,9 +31,9 @@ namespace Touchdown
             Vector2 half = 0.5f * shape.Size;
             switch (shape.Kind)
             {
-                case ProbeKind.Circle:
+                case CastShape.Circle:
                     return Single(shape.Radius);
-                case ProbeKind.Capsule:
+                case CastShape.Capsule:
                 {
                     float r = shape.Radius;
                     float a = half.Y - r; // half-length of the capsule's inner segment
@@ -44,7 +44,7 @@ namespace Touchdown
 
                     return new ProbeCore(2, new Vector2(0f, -a), new Vector2(0f, a), default, default, r, new Vector2(r, half.Y));
                 }
-                case ProbeKind.Box:
+                case CastShape.Box:
                     if (half.X > 0f && half.Y > 0f)
                     {
                         return new ProbeCore(

@@ -22,7 +22,7 @@ namespace Touchdown
         public ReferenceCaster(ReferenceWorld world, ProbeShape probe)
         {
             m_World = world ?? throw new ArgumentNullException(nameof(world));
-            m_Core = ProbeCore.From(probe);
+            m_Core = probe.IsValid ? ProbeCore.From(probe) : default;
             Probe = probe;
         }
 
@@ -32,12 +32,12 @@ namespace Touchdown
         /// <summary>The body swept along each query.</summary>
         public ProbeShape Probe { get; }
 
-        /// <summary>True for every probe kind; false only for a default-constructed caster, which has no world.</summary>
-        public readonly bool SupportsProbe => m_World != null;
+        /// <summary>True for every valid probe (<see cref="ProbeShape.IsValid"/>); false for an invalid one and for a default-constructed caster, which has no world.</summary>
+        public readonly bool SupportsProbe => m_World != null && Probe.IsValid;
 
         /// <summary>
         /// Sweeps the probe from <see cref="SweepQuery.Start"/> to <see cref="SweepQuery.End"/>. Returns false, without throwing,
-        /// for a caster without a world, non-finite input, coordinates or inflation beyond <see cref="ReferenceWorld.MaxCoordinate"/>,
+        /// for a caster without a world or with an invalid probe, non-finite input, coordinates or inflation beyond <see cref="ReferenceWorld.MaxCoordinate"/>,
         /// or when nothing qualifies; a negative inflation counts as 0. A zero-length query reports only a surface the probe
         /// already touches. The first cast after shapes were added builds the world's index (once, without allocating).
         /// </summary>
@@ -46,7 +46,7 @@ namespace Touchdown
         /// <returns>True when something qualifying lies along the sweep (at a fraction in [0, 1]).</returns>
         public readonly bool Cast(in SweepQuery query, out CastHit hit)
         {
-            if (m_World == null)
+            if (!SupportsProbe)
             {
                 hit = default;
                 return false;

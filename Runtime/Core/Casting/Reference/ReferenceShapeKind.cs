@@ -1,7 +1,7 @@
 namespace Touchdown
 {
     /// <summary>What a surface id of a <see cref="ReferenceWorld"/> names (for drawing and inspection).</summary>
-    public enum ReferenceShapeKind
+    internal enum ReferenceShapeKind
     {
         /// <summary>No such shape (the id is 0 or beyond <see cref="ReferenceWorld.ShapeCount"/>).</summary>
         None = 0,

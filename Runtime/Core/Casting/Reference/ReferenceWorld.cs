@@ -135,7 +135,7 @@ namespace Touchdown
         /// <summary>What the surface id names; <see cref="ReferenceShapeKind.None"/> for 0 or an unknown id.</summary>
         /// <param name="surfaceId">A surface id returned by an Add method.</param>
         /// <returns>The shape's kind.</returns>
-        public ReferenceShapeKind GetShapeKind(int surfaceId) => IsValid(surfaceId) ? m_Kind[surfaceId - 1] : ReferenceShapeKind.None;
+        internal ReferenceShapeKind GetShapeKind(int surfaceId) => IsValid(surfaceId) ? m_Kind[surfaceId - 1] : ReferenceShapeKind.None;
 
         /// <summary>
         /// The shape's points (world units): a chain's points in order, a box's 4 or a polygon's vertices counter-clockwise,

@@ -1,6 +1,6 @@
 namespace Touchdown
 {
-    /// <summary>What the <see cref="LandingPredictor"/> sweeps along the predicted path.</summary>
+    /// <summary>What is swept along the predicted path: by the Unity component (<c>LandingPredictor.CastShape</c>), and by a <see cref="ProbeShape"/> of the reference caster (<see cref="Ray"/> as a point, circle, box or capsule).</summary>
     public enum CastShape
     {
         /// <summary>A ray from a point offset from the body (a foot). Predicts where that point meets a surface.</summary>
