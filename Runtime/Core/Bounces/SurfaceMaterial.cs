@@ -6,6 +6,7 @@ namespace Touchdown
     /// Friction and bounciness of one side of a contact (Unity's <c>PhysicsMaterial2D</c>): the body's material or a
     /// surface's. <see cref="Combine"/> mixes two of them the way Unity's Physics2D does.
     /// </summary>
+    [Serializable]
     public struct SurfaceMaterial
     {
         /// <summary>Coulomb friction coefficient (≥ 0; Unity's <c>PhysicsMaterial2D.friction</c>). Default 0.4.</summary>
