@@ -96,7 +96,7 @@ namespace Touchdown
                 settings.ContactOffset = (m_Settings.CastShape == CastShape.Ray ? 1f : 2f) * Physics2D.defaultContactOffset;
                 settings.MaxTranslationSpeed = Physics2D.maxTranslationSpeed;
                 settings.MaxGroundAngle = m_Settings.MaxGroundAngle;
-                settings.TerminalSpeed = m_Settings.TerminalSpeed > 0f ? m_Settings.TerminalSpeed : float.PositiveInfinity;
+                settings.TerminalSpeed = m_Settings.TerminalSpeed; // 0 = none, in the component and in the core
                 settings.RiseGravityMultiplier = m_Settings.RiseGravityMultiplier;
                 settings.FallGravityMultiplier = m_Settings.FallGravityMultiplier;
                 return settings;

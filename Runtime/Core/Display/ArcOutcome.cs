@@ -1,7 +1,7 @@
 namespace Touchdown.Display
 {
     /// <summary>How a predicted arc is shown: what its colour says. Derived from a result by <see cref="ArcOutcomes.From"/>.</summary>
-    public enum ArcOutcome
+    internal enum ArcOutcome
     {
         /// <summary>Nothing to show (no prediction yet).</summary>
         None = 0,

@@ -1,7 +1,7 @@
 namespace Touchdown.Display
 {
     /// <summary>Maps a prediction's status and surface to the <see cref="ArcOutcome"/> that picks its colour.</summary>
-    public static class ArcOutcomes
+    internal static class ArcOutcomes
     {
         /// <summary>
         /// The outcome of a result. A contact (<see cref="LandingStatus.Landed"/> or <see cref="LandingStatus.StartedInside"/>) is

@@ -7,7 +7,7 @@ namespace Touchdown.Display
     /// budget and cut into strips for fading. Generic over the point type, so the editor and the arc renderer pass Unity's
     /// <c>Vector3</c> directly; nothing allocates, nothing throws.
     /// </summary>
-    public static class ArcPolyline
+    internal static class ArcPolyline
     {
         /// <summary>
         /// Index of the source point shown at display slot <paramref name="displayIndex"/> when <paramref name="sourceCount"/>

@@ -7,7 +7,7 @@ namespace Touchdown.Display
     /// The landing marker's frame and shape. The marker is drawn in a local frame whose +Y is the surface normal and +X the
     /// surface tangent, so the editor sets one matrix (rotation <see cref="UpAngleDegrees"/> about +Z) and draws a fixed shape.
     /// </summary>
-    public static class MarkerGeometry
+    internal static class MarkerGeometry
     {
         /// <summary>
         /// The counter-clockwise rotation about +Z (degrees, (−180, 180]) that turns +Y onto <paramref name="normal"/>.

@@ -80,7 +80,7 @@ namespace Touchdown
         // Larger probes are a typo, not a character (world units).
         internal const float MaxProbeExtent = 1e4f;
 
-        /// <summary>The defaults of a new component: the core's motion defaults, no terminal speed (0), and the casting defaults.</summary>
+        /// <summary>The defaults of a new component: the core's motion defaults (no terminal speed: 0) and the casting defaults.</summary>
         public static PredictorSettings Default
         {
             get
@@ -92,7 +92,7 @@ namespace Touchdown
                     TimeStep = core.TimeStep,
                     MaxSteps = core.MaxSteps,
                     MaxTime = core.MaxTime,
-                    TerminalSpeed = 0f,
+                    TerminalSpeed = core.TerminalSpeed,
                     RiseGravityMultiplier = core.RiseGravityMultiplier,
                     FallGravityMultiplier = core.FallGravityMultiplier,
                     GroundLayers = Physics2D.DefaultRaycastLayers,

@@ -24,10 +24,11 @@ namespace Touchdown.Tests.Display
             new TestCaseData((LandingStatus)99, SurfaceKind.Ground, ArcOutcome.Invalid).SetName("From_UndefinedStatus_Invalid"),
         };
 
+        // ArcOutcome is internal: the public test methods take it as object (boxed) and unbox it.
         [TestCaseSource(nameof(s_FromCases))]
-        public void From_StatusAndSurface_Outcome(LandingStatus status, SurfaceKind surface, ArcOutcome expected)
+        public void From_StatusAndSurface_Outcome(LandingStatus status, SurfaceKind surface, object expected)
         {
-            Assert.That(ArcOutcomes.From(status, surface), Is.EqualTo(expected));
+            Assert.That(ArcOutcomes.From(status, surface), Is.EqualTo((ArcOutcome)expected));
         }
 
         static readonly TestCaseData[] s_HasContactCases =
@@ -41,9 +42,9 @@ namespace Touchdown.Tests.Display
         };
 
         [TestCaseSource(nameof(s_HasContactCases))]
-        public void HasContact_Outcome_TrueOnlyForContacts(ArcOutcome outcome, bool expected)
+        public void HasContact_Outcome_TrueOnlyForContacts(object outcome, bool expected)
         {
-            Assert.That(ArcOutcomes.HasContact(outcome), Is.EqualTo(expected));
+            Assert.That(ArcOutcomes.HasContact((ArcOutcome)outcome), Is.EqualTo(expected));
         }
     }
 }

@@ -24,10 +24,11 @@ namespace Touchdown.Tests.Display
             new TestCaseData(ArcOutcome.Invalid, 0.5f).SetName("ColorFor_Invalid_InvalidEntry"),
         };
 
+        // ArcOutcome is internal: the public test method takes it as object (boxed) and unboxes it.
         [TestCaseSource(nameof(s_ColorForCases))]
-        public void ColorFor_Outcome_ItsEntry(ArcOutcome outcome, float expectedRed)
+        public void ColorFor_Outcome_ItsEntry(object outcome, float expectedRed)
         {
-            Assert.That(Distinct().ColorFor(outcome).R, Is.EqualTo(expectedRed));
+            Assert.That(Distinct().ColorFor((ArcOutcome)outcome).R, Is.EqualTo(expectedRed));
         }
 
         [Test]
