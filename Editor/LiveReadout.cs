@@ -17,6 +17,8 @@ namespace Touchdown.Editor
         static readonly GUIContent s_Step = new GUIContent("Step", "The fixed step (1-based) whose motion reaches the contact.");
         static readonly GUIContent s_Casts = new GUIContent("Casts Used", "Sweeps the prediction asked for (its cost inside Unity physics).");
         static readonly GUIContent s_Collider = new GUIContent("Collider", "The collider that will be touched.");
+        static readonly GUIContent s_PathPoints = new GUIContent("Path Points", "Points of LastPath, the kept path the gizmo and the arc renderer draw.");
+        static readonly GUIContent s_PathTruncated = new GUIContent("Path Cut Short", "The flight needed more than LandingPredictor.MaxPathPoints points: LastPath holds the first ones.");
         static readonly GUIContent s_Unknown = new GUIContent("?");
         static readonly GUIContent[] s_StatusNames = Names(typeof(LandingStatus));
         static readonly GUIContent[] s_SurfaceNames = Names(typeof(SurfaceKind));
@@ -36,6 +38,8 @@ namespace Touchdown.Editor
                 EditorGUILayout.IntField(s_Step, prediction.Step);
                 EditorGUILayout.IntField(s_Casts, prediction.CastCount);
                 EditorGUILayout.ObjectField(s_Collider, prediction.Collider, typeof(Collider2D), true);
+                EditorGUILayout.IntField(s_PathPoints, predictor.LastPath.Length);
+                EditorGUILayout.Toggle(s_PathTruncated, prediction.PathTruncated);
             }
         }
 
