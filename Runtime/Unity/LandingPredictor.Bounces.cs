@@ -8,7 +8,7 @@ namespace Touchdown
     public sealed partial class LandingPredictor
     {
         /// <summary>
-        /// Predicts the body's contacts from its physics state now, past the first (<see cref="BounceSolver"/>): each with the fields
+        /// Predicts the body's contacts from its physics state now, past the first (<see cref="LandingSolver.PredictBounces{TCaster, TMaterials}(in LaunchState, in PredictionSettings, ref TCaster, ref TMaterials, Span{BounceContact})"/>): each with the fields
         /// of a landing prediction (positions of the centre of mass), how the engine resolves it and the velocity the body leaves
         /// with. Moving platforms are followed as in <see cref="TryPredictLanding(out LandingPrediction)"/> and contacts on them are
         /// solved on the velocity relative to the platform. Materials are read from the colliders hit (their <c>sharedMaterial</c>, else their Rigidbody2D's) and from this
@@ -17,7 +17,7 @@ namespace Touchdown
         /// nothing and never throws. <see cref="GetContactCollider"/> maps a contact back to its collider until the next prediction.
         /// </summary>
         /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
-        /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>]; out of range gives <see cref="BounceStatus.InvalidSettings"/>.</param>
+        /// <param name="maxContacts">Contacts to find, in [1, 1000] (the range of <see cref="PredictionSettings.MaxContacts"/>); out of range gives <see cref="BounceStatus.InvalidSettings"/>.</param>
         /// <returns>Why the sequence stopped and how many contacts were written; without a Rigidbody2D, <see cref="BounceStatus.InvalidLaunch"/>.</returns>
         public BounceResult PredictBounces(Span<BounceContact> contacts, int maxContacts) => PredictBounces(contacts, maxContacts, null, out _);
 
@@ -27,7 +27,7 @@ namespace Touchdown
         /// <see cref="BounceContact.PathIndex"/>), then the next flight. What the gizmo and arc renderers draw through bounces.
         /// </summary>
         /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
-        /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>].</param>
+        /// <param name="maxContacts">Contacts to find, in [1, 1000] (the range of <see cref="PredictionSettings.MaxContacts"/>).</param>
         /// <param name="arc">Caller-owned buffer for the path; may be null. When <paramref name="arcCount"/> equals its length the path may be cut short.</param>
         /// <param name="arcCount">Points written.</param>
         /// <returns>Why the sequence stopped and how many contacts were written.</returns>
@@ -35,21 +35,20 @@ namespace Touchdown
         {
             arcCount = 0;
             Rigidbody2D body = Body;
-            BounceSettings bounce = BounceSettingsFor(body, maxContacts);
-            PredictionSettings settings = Settings;
+            PredictionSettings settings = BounceSettingsFor(maxContacts);
             var materials = new ColliderMaterials(m_Context);
             if (body == null)
             {
                 var nan = new NVector2(float.NaN, float.NaN);
                 var none = new PhysicsShapeCaster(null, ProbeShape2D.Ray(Vector2.zero));
-                return BounceSolver.Predict(new LaunchState(nan, nan, nan), settings, bounce, ref none, ref materials, contacts);
+                return LandingSolver.PredictBounces(new LaunchState(nan, nan, nan), settings, ref none, ref materials, contacts);
             }
 
             Span<NVector2> path = PathBuffer(arc);
             Vector2 centre = body.worldCenterOfMass;
             Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
             LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
-            BounceResult result = PredictBodyBounces(body, launch, centre, settings, bounce, ref materials, contacts, path, out int count);
+            BounceResult result = PredictBodyBounces(body, launch, centre, settings, ref materials, contacts, path, out int count);
             arcCount = CopyArc(path, count, arc, centre - body.position);
             return result;
         }
@@ -62,7 +61,7 @@ namespace Touchdown
         /// <param name="launchPosition">Where the body's position (<c>Rigidbody2D.position</c>) starts (world units).</param>
         /// <param name="launchVelocity">Launch velocity (world units per second); non-finite gives <see cref="BounceStatus.InvalidLaunch"/>.</param>
         /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
-        /// <param name="maxContacts">Contacts to find, in [1, <see cref="BounceSettings.MaxContactsLimit"/>].</param>
+        /// <param name="maxContacts">Contacts to find, in [1, 1000] (the range of <see cref="PredictionSettings.MaxContacts"/>).</param>
         /// <param name="arc">Caller-owned buffer for the path; may be null.</param>
         /// <param name="arcCount">Points written.</param>
         /// <returns>Why the sequence stopped and how many contacts were written; without a Rigidbody2D, <see cref="BounceStatus.InvalidLaunch"/>.</returns>
@@ -73,31 +72,31 @@ namespace Touchdown
             if (body == null)
                 return PredictBounces(contacts, maxContacts, arc, out arcCount); // the invalid launch, as without a body
             arcCount = 0;
-            BounceSettings bounce = BounceSettingsFor(body, maxContacts);
+            PredictionSettings settings = BounceSettingsFor(maxContacts);
             var materials = new ColliderMaterials(m_Context);
             Vector2 centre = body.worldCenterOfMass;
             Vector2 offset = centre - body.position;
             LaunchState launch = LaunchFor(body, launchPosition + offset, launchVelocity, false);
             Span<NVector2> path = PathBuffer(arc);
-            BounceResult result = PredictBodyBounces(body, launch, centre, Settings, bounce, ref materials, contacts, path, out int count);
+            BounceResult result = PredictBodyBounces(body, launch, centre, settings, ref materials, contacts, path, out int count);
             arcCount = CopyArc(path, count, arc, offset);
             return result;
         }
 
         // centre: where the body's centre of mass is now (its attached colliders are gathered there).
         BounceResult PredictBodyBounces(Rigidbody2D body, in LaunchState launch, Vector2 centre, in PredictionSettings settings,
-            in BounceSettings bounce, ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
+            ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
         {
             BeginCasts();
             if (m_Settings.CastShape == CastShape.AttachedColliders)
             {
                 var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre)), m_Context);
                 var motion = caster;
-                return BounceSolver.Predict(launch, settings, bounce, ref caster, ref materials, ref motion, contacts, path, out count, out _);
+                return LandingSolver.PredictBounces(launch, settings, ref caster, ref materials, ref motion, contacts, path, out count, out _);
             }
             var shape = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centre - body.position, body.rotation)), m_Context);
             var shapeMotion = shape;
-            return BounceSolver.Predict(launch, settings, bounce, ref shape, ref materials, ref shapeMotion, contacts, path, out count, out _);
+            return LandingSolver.PredictBounces(launch, settings, ref shape, ref materials, ref shapeMotion, contacts, path, out count, out _);
         }
 
         /// <summary>The collider a contact of the latest <see cref="PredictBounces(Span{BounceContact}, int)"/> touched; null once later predictions have replaced it.</summary>
@@ -119,13 +118,12 @@ namespace Touchdown
             return new LandingPrediction(contact.Contact, GetContactCollider(contact), offset);
         }
 
-        BounceSettings BounceSettingsFor(Rigidbody2D body, int maxContacts)
+        // Settings (which reads the bounce threshold and the body's material) with the contacts asked for.
+        PredictionSettings BounceSettingsFor(int maxContacts)
         {
-            BounceSettings bounce = BounceSettings.Default;
-            bounce.MaxContacts = maxContacts;
-            bounce.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
-            bounce.BodyMaterial = BodyMaterial(body);
-            return bounce;
+            PredictionSettings settings = Settings;
+            settings.MaxContacts = maxContacts;
+            return settings;
         }
 
         // The body's own material as Unity's physics uses it: its (first) collider's, else the Rigidbody2D's.

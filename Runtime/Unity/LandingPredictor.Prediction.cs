@@ -73,7 +73,10 @@ namespace Touchdown
         /// <summary>
         /// The core settings this component predicts with, read now: the serialized fields plus <c>Time.fixedDeltaTime</c>,
         /// <c>Physics2D.defaultContactOffset</c>, <c>Physics2D.maxTranslationSpeed</c> and the Rigidbody2D's
-        /// <c>collisionDetectionMode</c> (Discrete, Unity's default, without a Rigidbody2D). The one place fields map to the core.
+        /// <c>collisionDetectionMode</c> (Discrete, Unity's default, without a Rigidbody2D); for bounces also
+        /// <c>Physics2D.bounceThreshold</c> and the body's material (its first enabled non-trigger collider's
+        /// <c>sharedMaterial</c>, else the Rigidbody2D's). <see cref="PredictionSettings.MaxContacts"/> keeps the core's default:
+        /// <see cref="PredictBounces(Span{BounceContact}, int)"/> takes it as an argument. The one place fields map to the core.
         /// The contact skin is the pair's, as Box2D sums it: <c>defaultContactOffset</c> for the surface (polygon, box or edge),
         /// plus as much again for every probe but a ray: a box's polygon carries that skin, and circles and capsules are cast
         /// that much thinner (their radius is their whole size in Box2D; only the sum decides the contact, and so the
@@ -99,6 +102,8 @@ namespace Touchdown
                 settings.TerminalSpeed = m_Settings.TerminalSpeed; // 0 = none, in the component and in the core
                 settings.RiseGravityMultiplier = m_Settings.RiseGravityMultiplier;
                 settings.FallGravityMultiplier = m_Settings.FallGravityMultiplier;
+                settings.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
+                settings.BodyMaterial = BodyMaterial(body);
                 return settings;
             }
         }

@@ -116,5 +116,19 @@ namespace Touchdown.Tests
             Assert.That(capped.Time, Is.GreaterThanOrEqualTo(2.5f));
             Assert.That(capped.ImpactVelocity.y, Is.GreaterThanOrEqualTo(-4f - 1e-3f));
         }
+
+        [Test]
+        public void Settings_BodyWithMaterial_CarriesItsMaterialForBounces()
+        {
+            LandingPredictor predictor = CreateBody("Body", new Vector2(0f, 3f), Vector2.zero);
+            CircleCollider2D circle = AddCircle(predictor, 0.5f);
+            circle.sharedMaterial = new PhysicsMaterial2D { friction = 0.25f, bounciness = 0.75f };
+
+            PredictionSettings settings = predictor.Settings;
+
+            Assert.That(settings.BodyMaterial.Friction, Is.EqualTo(0.25f));
+            Assert.That(settings.BodyMaterial.Bounciness, Is.EqualTo(0.75f));
+            Assert.That(settings.Validate(), Is.EqualTo(SettingsProblem.None));
+        }
     }
 }
