@@ -31,9 +31,8 @@ namespace Touchdown
             m_LastPrediction.Status != LandingStatus.None && m_LastPathFixedTime == Time.fixedTimeAsDouble;
 
         // The buffer of body predictions: the launch, one point per step searched and the contact (EffectiveSteps + 2), capped.
-        Vector3[] KeptPathBuffer()
+        Vector3[] KeptPathBuffer(in PredictionSettings settings)
         {
-            PredictionSettings settings = Settings;
             int needed = settings.Validate() == SettingsProblem.None ? (int)Math.Min(settings.EffectiveSteps + 2L, MaxPathPoints) : 0;
             if (m_LastPath.Length < needed)
                 m_LastPath = new Vector3[needed]; // only when the step limit grows past every earlier one

@@ -89,7 +89,7 @@ namespace Touchdown
                 // Once more on its own, so the surface log still maps the contact to its Collider2D and the arc can be drawn.
                 var flown = new LaunchState(launch.Position, plan.Velocity, launch.Gravity, launch.GravityScale, launch.LinearDamping);
                 var none = new NoExtraAcceleration();
-                landing = Run(flown, ref none, offset, rotation, centre, arc, out arcCount);
+                landing = Run(flown, Settings, ref none, offset, rotation, centre, arc, out arcCount);
             }
             jump = new PlannedJump(plan, landing);
             return jump.IsFound;

@@ -150,8 +150,9 @@ namespace Touchdown
                 Vector2 centre = body.worldCenterOfMass;
                 Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
                 LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
-                Vector3[] kept = KeptPathBuffer();
-                prediction = Run(launch, ref hook, centre - body.position, body.rotation, centre, kept, out m_LastPathCount);
+                PredictionSettings settings = Settings;
+                Vector3[] kept = KeptPathBuffer(settings);
+                prediction = Run(launch, settings, ref hook, centre - body.position, body.rotation, centre, kept, out m_LastPathCount);
             }
             Record(prediction);
             return prediction.HasLanded;
@@ -206,12 +207,12 @@ namespace Touchdown
                 Vector2 centre = body.worldCenterOfMass;
                 Vector2 offset = centre - body.position;
                 LaunchState launch = LaunchFor(body, launchPosition + offset, launchVelocity, false);
-                prediction = Run(launch, ref hook, offset, body.rotation, centre, arc, out arcCount);
+                prediction = Run(launch, Settings, ref hook, offset, body.rotation, centre, arc, out arcCount);
             }
             else
             {
                 var launch = new LaunchState(launchPosition.ToNumerics(), launchVelocity.ToNumerics(), Physics2D.gravity.ToNumerics());
-                prediction = Run(launch, ref hook, Vector2.zero, transform.eulerAngles.z, transform.position, arc, out arcCount);
+                prediction = Run(launch, Settings, ref hook, Vector2.zero, transform.eulerAngles.z, transform.position, arc, out arcCount);
             }
             return prediction.HasLanded;
         }
@@ -226,10 +227,9 @@ namespace Touchdown
             return new LaunchState(centre.ToNumerics(), velocity.ToNumerics(), Physics2D.gravity.ToNumerics(), body.gravityScale, damping);
         }
 
-        LandingPrediction Run<THook>(in LaunchState launch, ref THook hook, Vector2 centerOfMassOffset, float rotation, Vector2 currentCentre,
-            Vector3[] arc, out int arcCount) where THook : struct, IAccelerationHook
+        LandingPrediction Run<THook>(in LaunchState launch, in PredictionSettings settings, ref THook hook, Vector2 centerOfMassOffset,
+            float rotation, Vector2 currentCentre, Vector3[] arc, out int arcCount) where THook : struct, IAccelerationHook
         {
-            PredictionSettings settings = Settings;
             BeginCasts();
             Span<NVector2> path = PathBuffer(arc);
             LandingResult result;
