@@ -41,14 +41,51 @@ namespace Touchdown.Tests
             Assert.That(default(LandingResult).HasLanded, Is.False);
         }
 
+        /// <summary>
+        /// Casts an empty world costs by the documented block schedule (Documentation~/how-it-works.md, "Casting less"):
+        /// blocks of 1, 2, 4, … steps capped at 32, the last one cut to the window, and one cast per clear block (a
+        /// one-step block is its own exact cast). Counted here from that rule, not from the solver.
+        /// </summary>
+        static int ClearBlocks(int steps)
+        {
+            int blocks = 0;
+            for (int done = 0, size = 1; done < steps; size = Math.Min(2 * size, 32))
+            {
+                done += Math.Min(size, steps - done);
+                blocks++;
+            }
+            return blocks;
+        }
+
+        [TestCase(MotionModel.FixedStep, 1, 1)]
+        [TestCase(MotionModel.FixedStep, 3, 2)]
+        [TestCase(MotionModel.FixedStep, 50, 6)]
+        [TestCase(MotionModel.FixedStep, 500, 20)]
+        [TestCase(MotionModel.Analytic, 50, 6)]
+        [TestCase(MotionModel.Analytic, 500, 20)]
+        public void EmptyWorld_IsNoLandingAfterOneCastPerBlock(MotionModel model, int steps, int blocks)
+        {
+            Assert.That(ClearBlocks(steps), Is.EqualTo(blocks), "the schedule itself: 1+2+4+8+16 = 31 steps in five blocks, then 32 a block");
+            var settings = PredictionSettings.Default;
+            settings.Model = model;
+            settings.MaxSteps = steps;
+            settings.MaxTime = PredictionLimits.MaxPredictionTime;
+            var caster = new SegmentTestCaster(new SegmentTestWorld());
+            var result = LandingSolver.Predict(new LaunchState(Vector2.Zero, Vector2.One, k_Down), settings, ref caster);
+            Assert.That(result.Status, Is.EqualTo(LandingStatus.NoLanding));
+            Assert.That(result.CastCount, Is.EqualTo(blocks));
+            Assert.That(caster.Casts, Is.EqualTo(blocks), "the count reported is the count spent");
+        }
+
         [Test]
-        public void EmptyWorld_IsNoLandingAfterWholeWindow()
+        public void EmptyWorldWithThePaperModel_CastsEveryChordOnce()
         {
             var settings = PredictionSettings.Default;
+            settings.Model = MotionModel.Paper;
             settings.MaxSteps = 50;
             var result = Predict(new LaunchState(Vector2.Zero, Vector2.One, k_Down), settings, new SegmentTestWorld());
             Assert.That(result.Status, Is.EqualTo(LandingStatus.NoLanding));
-            Assert.That(result.CastCount, Is.InRange(1, PredictionLimits.MaxCasts(50)));
+            Assert.That(result.CastCount, Is.EqualTo(50));
         }
 
         [Test]
@@ -76,9 +113,32 @@ namespace Touchdown.Tests
         [Test]
         public void JumpingOffTheGroundWithinSkin_IgnoresTheGroundBeingLeft()
         {
+            // Truth by an independent double-precision run of Box2D's step (v += h·g, then y += h·v) from y0 = 0.005, inside
+            // the 0.01 skin, rising at 5: the ground being left at the launch must not count, so the contact is the one on
+            // the way down. Continuous mode stops the body where its separation is the TOI target T = max(0.005, S − 0.015)
+            // = 0.005 (EngineContact, Documentation~/how-it-works.md), which a straight step crosses at a linear fraction.
+            // The step falling through T must also reach T − 0.00125 (the TOI tolerance) for that phase to fire; checked.
+            const double h = 0.02, g = -9.81, target = 0.005, tolerance = 0.00125;
+            double y = 0.005, v = 5.0, previous = y, truth = double.NaN;
+            int step = 0;
+            for (int n = 1; n <= 500 && double.IsNaN(truth); n++)
+            {
+                v += h * g;
+                y += h * v;
+                if (v < 0.0 && y < target)
+                {
+                    Assert.That(y, Is.LessThan(target - tolerance), "the TOI phase fires in this step");
+                    truth = (n - 1 + (previous - target) / (previous - y)) * h;
+                    step = n; // continuous: the step whose sweep reaches the surface
+                }
+                previous = y;
+            }
+
             var result = Predict(new LaunchState(new Vector2(0f, 0.005f), new Vector2(1f, 5f), k_Down), PredictionSettings.Default);
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
-            Assert.That(result.Time, Is.GreaterThan(0.9f));
+            // 1e-4 s: float against double over 50 steps moves the crossing by about 1e-6 s; a step is 0.02 s.
+            Assert.That(result.Time, Is.EqualTo(truth).Within(1e-4));
+            Assert.That(result.Step, Is.EqualTo(step));
         }
 
         [Test]
