@@ -8,51 +8,53 @@ namespace Touchdown.Cli.Tests
     /// <summary>Problems with the file as a whole, several bad scenarios in one file, and bad command-line values.</summary>
     public sealed class BadFileTests
     {
+        // Each case lists what the line must name after the file (the position, the offending text, the JSON path, what is
+        // expected), not its sentence: see ErrorLine.
+        static TestCaseData Case(string text, params string[] facts) => new TestCaseData(text, facts);
+
         static IEnumerable<TestCaseData> FileCases()
         {
-            yield return new TestCaseData("{\"scenarios\": [", "malformed JSON at line 1, column 16: the JSON ends before it is complete").SetName("Predict_TruncatedJson_EndsEarly");
-            yield return new TestCaseData("{\"scenarios\": [{\"name\": NaN}]}", "malformed JSON at line 1, column 25: 'N' is an invalid start of a value").SetName("Predict_NaNLiteral_MalformedJson");
-            yield return new TestCaseData("{\"scenarios\": [{}],\n}", "malformed JSON at line 2, column 1: a comma before a closing } or ] (JSON allows no trailing comma)").SetName("Predict_TrailingComma_SaysTrailingComma");
-            yield return new TestCaseData("", "the file is empty").SetName("Predict_EmptyFile_SaysEmpty");
-            yield return new TestCaseData(" \r\n\t", "the file is empty").SetName("Predict_BlankFile_SaysEmpty");
-            yield return new TestCaseData("// only a comment", "the file holds no JSON value").SetName("Predict_OnlyComment_SaysNoValue");
+            yield return Case("{\"scenarios\": [", "line 1", "column 16", "ends").SetName("Predict_TruncatedJson_EndsEarly");
+            yield return Case("{\"scenarios\": [{\"name\": NaN}]}", "line 1", "column 25", "'N'").SetName("Predict_NaNLiteral_MalformedJson");
+            yield return Case("{\"scenarios\": [{}],\n}", "line 2", "column 1", "trailing comma").SetName("Predict_TrailingComma_SaysTrailingComma");
+            yield return Case("", "empty").SetName("Predict_EmptyFile_SaysEmpty");
+            yield return Case(" \r\n\t", "empty").SetName("Predict_BlankFile_SaysEmpty");
+            yield return Case("// only a comment", "no JSON value").SetName("Predict_OnlyComment_SaysNoValue");
         }
 
         [TestCaseSource(nameof(FileCases))]
-        public void Predict_FileIsNotJson_ExitTwoNamingFileAndLine(string text, string expected)
+        public void Predict_FileIsNotJson_ExitTwoNamingFileAndLine(string text, string[] facts)
         {
             string file = TempFiles.Write(text);
 
             CliRun run = CliRun.Of("predict", file);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": " + expected));
+            ErrorLine.Only(run.ErrorLines, file, facts);
             Assert.That(run.Stderr, Does.Not.Contain("isFinalBlock").And.Not.Contain("reader options").And.Not.Contain("LineNumber"));
             Assert.That(run.Stdout, Is.Empty, "nothing to report when the file does not parse");
         }
 
         static IEnumerable<TestCaseData> ShapeCases()
         {
-            yield return new TestCaseData("[]", "expected a scenario file {\"scenarios\": [...]}, got an array").SetName("Predict_RootIsArray_SaysWhatIsExpected");
-            yield return new TestCaseData("{}", "scenarios: missing required field").SetName("Predict_NoScenariosField_Missing");
-            yield return new TestCaseData("{\"scenarios\": []}", "scenarios: expected at least one scenario").SetName("Predict_EmptyScenarios_Rejected");
-            yield return new TestCaseData("{\"scenarios\": {}}", "scenarios: expected an array of scenarios, got an object").SetName("Predict_ScenariosIsObject_WrongType");
-            yield return new TestCaseData("{\"extra\": 1, \"scenarios\": []}", "extra: unknown field").SetName("Predict_UnknownRootField_Rejected");
-            yield return new TestCaseData("{\"description\": \"a\", \"description\": \"b\", \"scenarios\": []}", "description: duplicate field").SetName("Predict_DuplicateRootField_Rejected");
-            yield return new TestCaseData("{\"$schema\": 3, \"scenarios\": []}", "$schema: expected a string, got the number 3").SetName("Predict_SchemaNotAString_Rejected");
+            yield return Case("[]", "{\"scenarios\": [...]}", "array").SetName("Predict_RootIsArray_SaysWhatIsExpected");
+            yield return Case("{}", "scenarios", "missing").SetName("Predict_NoScenariosField_Missing");
+            yield return Case("{\"scenarios\": []}", "scenarios", "at least one").SetName("Predict_EmptyScenarios_Rejected");
+            yield return Case("{\"scenarios\": {}}", "scenarios", "array", "object").SetName("Predict_ScenariosIsObject_WrongType");
+            yield return Case("{\"extra\": 1, \"scenarios\": []}", "extra", "unknown field").SetName("Predict_UnknownRootField_Rejected");
+            yield return Case("{\"description\": \"a\", \"description\": \"b\", \"scenarios\": []}", "description", "duplicate").SetName("Predict_DuplicateRootField_Rejected");
+            yield return Case("{\"$schema\": 3, \"scenarios\": []}", "$schema", "string", "3").SetName("Predict_SchemaNotAString_Rejected");
         }
 
         [TestCaseSource(nameof(ShapeCases))]
-        public void Predict_FileHasNoScenarioList_ExitTwoNamingFileAndPath(string text, string expectedStart)
+        public void Predict_FileHasNoScenarioList_ExitTwoNamingFileAndPath(string text, string[] facts)
         {
             string file = TempFiles.Write(text);
 
             CliRun run = CliRun.Of("predict", file);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": " + expectedStart));
+            ErrorLine.Only(run.ErrorLines, file, facts);
         }
 
         [Test]
@@ -63,8 +65,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("predict", file);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Has.Length.EqualTo(1));
-            Assert.That(run.ErrorLines[0], Is.EqualTo(file + ": cannot read the scenario file (no such file)"));
+            ErrorLine.Only(run.ErrorLines, file, "no such file");
         }
 
         [Test]
@@ -81,7 +82,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Is.EqualTo(file + ": scenarios[1].body.velocity[1]: expected a number, got a string \"six\" (scenario \"broken\")"));
+            ErrorLine.Names(run.ErrorLines[0], file, "scenarios[1].body.velocity[1]", "number", "\"six\"", "\"broken\"");
             JsonElement results = run.Json.GetProperty("results");
             Assert.That(results.GetArrayLength(), Is.EqualTo(3));
             Assert.That(results[0].GetProperty("name").GetString(), Is.EqualTo("first"));
@@ -160,8 +161,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("draw", "--out", output);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Has.Length.EqualTo(1));
-            Assert.That(run.ErrorLines[0], Is.EqualTo("--out " + output + ": cannot write the file (no such folder)"));
+            ErrorLine.Only(run.ErrorLines, "--out " + output, "no such folder");
         }
     }
 }

@@ -38,7 +38,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Is.EqualTo(typed + ": unknown command (expected predict, plan, draw, legs) (did you mean " + meant + "?)"));
+            ErrorLine.Names(run.ErrorLines[0], typed, "predict", "plan", "draw", "legs", meant + "?");
         }
 
         [Test]
@@ -47,7 +47,8 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("fly");
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "fly: unknown command (expected predict, plan, draw, legs)" }));
+            ErrorLine.Only(run.ErrorLines, "fly", "predict", "plan", "draw", "legs");
+            Assert.That(run.Stderr, Does.Not.Contain("?"), "nothing close enough to suggest");
         }
 
         [Test]
@@ -57,7 +58,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith("--modle: unknown option (did you mean --model?)"));
+            ErrorLine.Names(run.ErrorLines[0], "--modle", "--model?");
         }
 
         [Test]
@@ -69,7 +70,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("predict", folder);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { folder + ": is a folder, not a scenario file" }));
+            ErrorLine.Only(run.ErrorLines, folder, "folder");
         }
 
         [TestCase("draw")]
@@ -82,7 +83,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of(command, "--out", folder);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "--out " + folder + ": is a folder; give a file name ending in .svg or .png" }));
+            ErrorLine.Only(run.ErrorLines, "--out " + folder, "folder", ".svg", ".png");
             Assert.That(Directory.GetFileSystemEntries(folder), Is.Empty);
         }
 
@@ -93,13 +94,13 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith("--out: the file name is empty"));
+            ErrorLine.Names(run.ErrorLines[0], "--out", "empty");
             Assert.That(run.Stderr, Does.Not.Contain("Parameter"));
         }
 
-        [TestCase(".jpg", "unknown picture type \".jpg\"")]
-        [TestCase(".svg.txt", "unknown picture type \".txt\"")]
-        [TestCase("", "has no extension")]
+        [TestCase(".jpg", "\".jpg\"")]
+        [TestCase(".svg.txt", "\".txt\"")]
+        [TestCase("", "no extension")]
         public void Draw_OutWithOtherExtension_RejectedNothingWritten(string extension, string problem)
         {
             string output = TempFiles.NewPath(extension);
@@ -107,7 +108,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("draw", "--out", output);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "--out " + output + ": " + problem + " (expected a file name ending in .svg or .png)" }));
+            ErrorLine.Only(run.ErrorLines, "--out " + output, problem, ".svg", ".png");
             Assert.That(File.Exists(output), Is.False);
         }
 
@@ -131,7 +132,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.WithInput(Encoding.UTF8.GetBytes("{}"), "predict", "-");
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "(standard input): scenarios: missing required field" }));
+            ErrorLine.Only(run.ErrorLines, "(standard input)", "scenarios", "missing");
         }
 
         [Test]
@@ -147,7 +148,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
             Assert.That(run.ErrorLines, Has.Length.EqualTo(1), run.Stderr);
-            Assert.That(run.ErrorLines[0], Does.StartWith(file + ": holds " + (FigureWriter.MaxPanels + 1) + " scenarios; a legs figure shows at most"));
+            ErrorLine.Names(run.ErrorLines[0], file, (FigureWriter.MaxPanels + 1).ToString(), FigureWriter.MaxPanels.ToString());
             Assert.That(File.Exists(output), Is.False);
         }
 
@@ -165,8 +166,9 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("draw", file, "--out", output);
 
             Assert.That(run.ExitCode, Is.EqualTo(2), "the last scenario is bad");
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { file + ": scenarios[" + (count - 1) + "].terrain[2].radius: expected a positive number, got 0 (scenario \"last\")" }));
-            Assert.That(run.Stdout, Is.EqualTo(output + ": drew " + FigureWriter.MaxPanels + " of " + count + " scenarios" + System.Environment.NewLine));
+            ErrorLine.Only(run.ErrorLines, file, "scenarios[" + (count - 1) + "].terrain[2].radius", "positive", "0", "\"last\"");
+            ErrorLine.Names(run.Stdout.Trim(), output, FigureWriter.MaxPanels.ToString(), count.ToString());
+            Assert.That(run.Stdout.Trim(), Does.Not.Contain("\n"), "one summary line");
         }
 
         static string PackageJson()

@@ -59,7 +59,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("predict", file);
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { file + ": not UTF-8 text (save the file as UTF-8)" }));
+            ErrorLine.Only(run.ErrorLines, file, "UTF-8");
         }
     }
 }

@@ -58,7 +58,7 @@ namespace Touchdown.Cli.Tests
 
             Assert.That(plan.ExitCode, Is.EqualTo(0), plan.Stderr);
             Assert.That(predict.ExitCode, Is.EqualTo(2));
-            Assert.That(predict.ErrorLines, Is.EqualTo(new[] { file + ": scenarios[0].body.velocity: missing required field (predict needs a launch velocity; only plan finds one) (scenario \"base\")" }));
+            ErrorLine.Only(predict.ErrorLines, file, "scenarios[0].body.velocity", "missing", "plan", "\"base\"");
         }
 
         [Test]
@@ -95,7 +95,7 @@ namespace Touchdown.Cli.Tests
             CliRun run = CliRun.Of("plan", TempFiles.Write(Plan(@"{""point"": [6, 2]}")), "--model", "guess");
 
             Assert.That(run.ExitCode, Is.EqualTo(2));
-            Assert.That(run.ErrorLines, Is.EqualTo(new[] { "--model: expected fixed-step, analytic or paper, got \"guess\"" }));
+            ErrorLine.Only(run.ErrorLines, "--model", "fixed-step", "analytic", "paper", "\"guess\"");
         }
 
         [Test]
