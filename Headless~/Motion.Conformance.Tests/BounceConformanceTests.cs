@@ -19,28 +19,28 @@ namespace Touchdown.Motion.Conformance.Tests
         static IEnumerable<TestCaseData> Scenes()
         {
             foreach (BodyKind kind in new[] { BodyKind.Circle, BodyKind.Capsule, BodyKind.Box })
-            foreach (bool continuous in new[] { true, false })
-            foreach (float slope in new[] { 0f, 12f })
-            {
-                const int seed = 1717;
-                var random = new Random(seed + (int)kind * 100 + (continuous ? 10 : 0) + (int)slope);
-                for (int i = 0; i < 6; i++)
-                {
-                    var scene = new ConformanceScene
+                foreach (bool continuous in new[] { true, false })
+                    foreach (float slope in new[] { 0f, 12f })
                     {
-                        Body = kind,
-                        Continuous = continuous,
-                        SlopeDegrees = slope,
-                        Position = new Vector2(Range(random, -1f, 1f), Range(random, 2f, 6f)),
-                        Velocity = new Vector2(Range(random, -2f, 2f), Range(random, -3f, 3f)),
-                        BodyFriction = Range(random, 0f, 0.8f),
-                        BodyBounciness = Range(random, 0.4f, 0.9f),
-                        TerrainFriction = Range(random, 0.1f, 0.8f),
-                        TerrainBounciness = Range(random, 0f, 0.3f),
-                    };
-                    yield return new TestCaseData(scene).SetName($"Bounces_{kind}_{(continuous ? "Continuous" : "Discrete")}_Slope{slope}_{i}_seed{seed}");
-                }
-            }
+                        const int seed = 1717;
+                        var random = new Random(seed + (int)kind * 100 + (continuous ? 10 : 0) + (int)slope);
+                        for (int i = 0; i < 6; i++)
+                        {
+                            var scene = new ConformanceScene
+                            {
+                                Body = kind,
+                                Continuous = continuous,
+                                SlopeDegrees = slope,
+                                Position = new Vector2(Range(random, -1f, 1f), Range(random, 2f, 6f)),
+                                Velocity = new Vector2(Range(random, -2f, 2f), Range(random, -3f, 3f)),
+                                BodyFriction = Range(random, 0f, 0.8f),
+                                BodyBounciness = Range(random, 0.4f, 0.9f),
+                                TerrainFriction = Range(random, 0.1f, 0.8f),
+                                TerrainBounciness = Range(random, 0f, 0.3f),
+                            };
+                            yield return new TestCaseData(scene).SetName($"Bounces_{kind}_{(continuous ? "Continuous" : "Discrete")}_Slope{slope}_{i}_seed{seed}");
+                        }
+                    }
         }
 
         static float Range(Random random, float min, float max) => min + (float)random.NextDouble() * (max - min);
