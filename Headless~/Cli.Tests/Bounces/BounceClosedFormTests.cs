@@ -10,7 +10,7 @@ namespace Touchdown.Cli.Tests
     /// </summary>
     public sealed class BounceClosedFormTests
     {
-        const double g = DropScene.G;
+        const double k_G = DropScene.G;
 
         /// <summary>
         /// The exact parabola (analytic model): arriving at v₀ = √(2gH) after √(2H/g), then after contact k at e^(k+1)·v₀, airborne
@@ -19,13 +19,13 @@ namespace Touchdown.Cli.Tests
         [Test]
         public void Bounces_Analytic_SpeedRatioAndTimesOfTheClosedForm()
         {
-            double h = 3, e = 0.5, v0 = Math.Sqrt(2 * g * h);
+            double h = 3, e = 0.5, v0 = Math.Sqrt(2 * k_G * h);
             JsonElement r = DropScene.Predict(DropScene.Json(h, @", ""restitution"": 0.5, ""friction"": 0", "", @", ""bounces"": 6"), "analytic");
 
             JsonElement contacts = r.GetProperty("contacts");
             Assert.That(contacts.GetArrayLength(), Is.EqualTo(4), r.GetRawText());
             Assert.That(r.GetProperty("sequence").GetString(), Is.EqualTo("at-rest"));
-            double time = Math.Sqrt(2 * h / g), speed = v0;
+            double time = Math.Sqrt(2 * h / k_G), speed = v0;
             for (int k = 0; k < 4; k++)
             {
                 JsonElement c = contacts[k];
@@ -35,7 +35,7 @@ namespace Touchdown.Cli.Tests
                 Assert.That(c.GetProperty("bounced").GetBoolean(), Is.EqualTo(above), "contact " + k);
                 Assert.That(DropScene.Y(c.GetProperty("velocityAfter")), Is.EqualTo(above ? e * speed : 0).Within(1e-3), "contact " + k + " rebound");
                 speed *= e;
-                time += 2 * speed / g;
+                time += 2 * speed / k_G;
             }
         }
 
@@ -58,10 +58,10 @@ namespace Touchdown.Cli.Tests
             foreach (JsonElement c in contacts.EnumerateArray())
             {
                 double approach = -DropScene.Y(c.GetProperty("impactVelocity")), after = DropScene.Y(c.GetProperty("velocityAfter"));
-                if (approach > 1 + g * step)
+                if (approach > 1 + k_G * step)
                 {
                     Assert.That(c.GetProperty("bounced").GetBoolean(), Is.True, c.GetRawText());
-                    Assert.That(after, Is.InRange(e * approach * (1 - 1e-5), e * (approach + g * step) * (1 + 1e-5)), c.GetRawText());
+                    Assert.That(after, Is.InRange(e * approach * (1 - 1e-5), e * (approach + k_G * step) * (1 + 1e-5)), c.GetRawText());
                     bounced++;
                 }
                 else if (!c.GetProperty("bounced").GetBoolean())

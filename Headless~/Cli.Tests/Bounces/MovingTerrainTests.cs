@@ -7,7 +7,7 @@ namespace Touchdown.Cli.Tests
     /// <summary>Terrain with <c>velocity</c>: the body lands where and when the platform meets it, by closed forms computed here.</summary>
     public sealed class MovingTerrainTests
     {
-        const double g = DropScene.G, h = 0.02;
+        const double k_G = DropScene.G, k_H = 0.02;
 
         /// <summary>A platform (terrain[1]) with its top at y = 0 at the start, rising at <paramref name="u"/>, well above the ground.</summary>
         static string Rising(double height, double u, string extra = "") =>
@@ -20,7 +20,7 @@ namespace Touchdown.Cli.Tests
         [TestCase(-1.5)]
         public void Rising_Analytic_WhereAndWhenTheClosedFormSays(double u)
         {
-            double height = 4, t = (-u + Math.Sqrt(u * u + 2 * g * height)) / g;
+            double height = 4, t = (-u + Math.Sqrt(u * u + 2 * k_G * height)) / k_G;
 
             JsonElement r = DropScene.Predict(Rising(height, u), "analytic");
 
@@ -40,12 +40,12 @@ namespace Touchdown.Cli.Tests
             double height = 4, before = height, t = double.NaN, y = double.NaN;
             for (int n = 1; n < 1000; n++)
             {
-                double after = height - g * h * h * n * (n + 1) / 2;
-                double gapBefore = before - u * h * (n - 1), gapAfter = after - u * h * n;
+                double after = height - k_G * k_H * k_H * n * (n + 1) / 2;
+                double gapBefore = before - u * k_H * (n - 1), gapAfter = after - u * k_H * n;
                 if (gapAfter <= 0)
                 {
                     double s = gapBefore / (gapBefore - gapAfter);
-                    t = (n - 1 + s) * h;
+                    t = (n - 1 + s) * k_H;
                     y = u * t;
                     break;
                 }
@@ -63,7 +63,7 @@ namespace Touchdown.Cli.Tests
         [Test]
         public void Sliding_Analytic_LandsOnThePlatformWhereItWillBe()
         {
-            double height = 3, t = Math.Sqrt(2 * height / g);
+            double height = 3, t = Math.Sqrt(2 * height / k_G);
             string json = DropScene.Json(height, "", @", {""type"": ""box"", ""center"": [6, -0.25], ""size"": [2, 0.5], ""velocity"": [-4, 0]}", "", 2)
                 .Replace("[[-20, 0], [20, 0]]", "[[-20, -2], [20, -2]]");
 
@@ -78,7 +78,7 @@ namespace Touchdown.Cli.Tests
         [Test]
         public void Rising_Bounce_SolvedOnTheRelativeVelocity()
         {
-            double height = 4, u = 1, e = 0.8, t = (-u + Math.Sqrt(u * u + 2 * g * height)) / g, v = -g * t;
+            double height = 4, u = 1, e = 0.8, t = (-u + Math.Sqrt(u * u + 2 * k_G * height)) / k_G, v = -k_G * t;
 
             JsonElement r = DropScene.Predict(Rising(height, u, @", ""restitution"": 0.8, ""friction"": 0").Replace(@"""maxSteps"": 1000", @"""maxSteps"": 1000, ""bounces"": 1"), "analytic");
 

@@ -10,7 +10,7 @@ namespace Touchdown.Cli.Tests
     /// </summary>
     public sealed class PlanClosedFormTests
     {
-        const double g = PlanScene.G;
+        const double k_G = PlanScene.G;
 
         /// <summary>The planner's tolerance is 0.01 on the landing point: over a flight of about a second the velocity is within a few hundredths.</summary>
         const double k_Velocity = 0.03;
@@ -37,10 +37,10 @@ namespace Touchdown.Cli.Tests
             // Slow enough that both arcs come down onto the target (a target met on the way up is no landing).
             double v = 8;
             // tan θ = (v² ∓ √(v⁴ − g(g d² + 2 h v²))) / (g d): the two angles that reach (d, h) at speed v.
-            double root = Math.Sqrt(v * v * v * v - g * (g * d * d + 2 * h * v * v));
+            double root = Math.Sqrt(v * v * v * v - k_G * (k_G * d * d + 2 * h * v * v));
             foreach (bool high in new[] { false, true })
             {
-                double angle = Math.Atan((v * v + (high ? root : -root)) / (g * d));
+                double angle = Math.Atan((v * v + (high ? root : -root)) / (k_G * d));
                 (float vx, float vy) = Planned(d, h, @", ""speed"": 8, ""arc"": """ + (high ? "high" : "low") + @"""");
 
                 Assert.That(vx, Is.EqualTo(v * Math.Cos(angle)).Within(k_Velocity), high ? "high" : "low");
@@ -57,7 +57,7 @@ namespace Touchdown.Cli.Tests
             (float vx, float vy) = Planned(d, h, @", ""time"": 1.2");
 
             Assert.That(vx, Is.EqualTo(d / t).Within(k_Velocity));
-            Assert.That(vy, Is.EqualTo((h + g * t * t / 2) / t).Within(k_Velocity));
+            Assert.That(vy, Is.EqualTo((h + k_G * t * t / 2) / t).Within(k_Velocity));
         }
 
         [TestCaseSource(nameof(Targets))]
@@ -65,7 +65,7 @@ namespace Touchdown.Cli.Tests
         {
             double apex = 2.5;
             // Up to the apex: vy = √(2 g H) in vy/g seconds; down from H to h in √(2 (H − h)/g) seconds; vx covers d in the sum.
-            double vy = Math.Sqrt(2 * g * apex), time = vy / g + Math.Sqrt(2 * (apex - h) / g);
+            double vy = Math.Sqrt(2 * k_G * apex), time = vy / k_G + Math.Sqrt(2 * (apex - h) / k_G);
             (float px, float py) = Planned(d, h, @", ""apexHeight"": 2.5");
 
             Assert.That(py, Is.EqualTo(vy).Within(k_Velocity));
@@ -76,8 +76,8 @@ namespace Touchdown.Cli.Tests
         public void Plan_MinimumSpeed(double d, double h)
         {
             // The least launch speed reaching (d, h): v² = g (h + √(d² + h²)), at tan θ = v² / (g d).
-            double v2 = g * (h + Math.Sqrt(d * d + h * h));
-            double angle = Math.Atan(v2 / (g * d));
+            double v2 = k_G * (h + Math.Sqrt(d * d + h * h));
+            double angle = Math.Atan(v2 / (k_G * d));
             (float vx, float vy) = Planned(d, h, "");
 
             Assert.That(vx * vx + vy * vy, Is.EqualTo(v2).Within(1e-3 * v2), "the speed is a minimum: flat in the angle, so it is met closely");
@@ -87,7 +87,7 @@ namespace Touchdown.Cli.Tests
         [Test]
         public void Plan_SpeedBelowTheLeast_Unreachable()
         {
-            double d = 6, h = 0, least = Math.Sqrt(g * (h + Math.Sqrt(d * d + h * h)));
+            double d = 6, h = 0, least = Math.Sqrt(k_G * (h + Math.Sqrt(d * d + h * h)));
             CliRun run = CliRun.Of("plan", TempFiles.Write(PlanScene.Json(d, h, @", ""speed"": " + (least * 0.95).ToString("R", System.Globalization.CultureInfo.InvariantCulture))));
 
             Assert.That(run.ExitCode, Is.EqualTo(0), run.Stderr);
