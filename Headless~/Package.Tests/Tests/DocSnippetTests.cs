@@ -22,30 +22,19 @@ namespace Touchdown.PackageTests
         static string Snippet(string file) =>
             File.ReadAllText(Path.Combine(Root, "Headless~", "UnityCheck", "DocSnippets", file)).Replace("\r\n", "\n");
 
-        [Test]
-        public void ReadmeQuickStart_IsTheCompileCheckedSnippet()
+        /// <summary>One recommended pattern everywhere: the three quick starts are one compile-checked file.</summary>
+        [TestCase("README.md")]
+        [TestCase("Documentation~/index.md")]
+        [TestCase("Documentation~/landing-predictor.md")]
+        public void QuickStart_IsTheCompileCheckedSnippet(string markdownPath)
         {
-            Assert.That(FirstCSharpBlock("README.md"), Is.EqualTo(Snippet("ReadmeQuickStart.cs")));
-        }
-
-        [Test]
-        public void IndexQuickStart_IsTheCompileCheckedSnippet()
-        {
-            // The checked copy renames the class so both quick starts can live in one assembly.
-            Assert.That(FirstCSharpBlock("Documentation~/index.md").Replace("class LandingAnimator", "class IndexQuickStart"),
-                Is.EqualTo(Snippet("IndexQuickStart.cs")));
+            Assert.That(FirstCSharpBlock(markdownPath), Is.EqualTo(Snippet("QuickStart.cs")));
         }
 
         [Test]
         public void JumpPlannerAiJump_IsTheCompileCheckedSnippet()
         {
             Assert.That(FirstCSharpBlock("Documentation~/jump-planner.md"), Is.EqualTo(Snippet("JumpPlannerAiJump.cs")));
-        }
-
-        [Test]
-        public void LandingPredictorQuickStart_IsTheCompileCheckedSnippet()
-        {
-            Assert.That(FirstCSharpBlock("Documentation~/landing-predictor.md"), Is.EqualTo(Snippet("LandingPredictorQuickStart.cs")));
         }
     }
 }
