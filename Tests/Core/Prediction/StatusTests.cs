@@ -136,6 +136,7 @@ namespace Touchdown.Tests
 
             var result = Predict(new LaunchState(new Vector2(0f, 0.005f), new Vector2(1f, 5f), k_Down), PredictionSettings.Default);
             Assert.That(result.Status, Is.EqualTo(LandingStatus.Landed));
+            Assert.That(result.TimeOfImpact, Is.True, "registered by the TOI phase, not the next collide phase");
             // 1e-4 s: float against double over 50 steps moves the crossing by about 1e-6 s; a step is 0.02 s.
             Assert.That(result.Time, Is.EqualTo(truth).Within(1e-4));
             Assert.That(result.Step, Is.EqualTo(step));
