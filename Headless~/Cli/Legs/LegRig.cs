@@ -1,5 +1,5 @@
 using System.Numerics;
-using Touchdown.Animation;
+using Touchdown.Samples.LandingLegs.Animation;
 
 namespace Touchdown.Cli
 {

@@ -175,7 +175,7 @@ namespace Touchdown.Cli
             Foot(svg, view, scene.Touchdown.Front, "front");
             Foot(svg, view, scene.Touchdown.Back, "back");
             foreach (LegPose leg in new[] { scene.Touchdown.Front, scene.Touchdown.Back })
-                if (leg.Ik.Status == Touchdown.Animation.TwoBoneIkStatus.TooFar) OutOfReach(svg, view, leg);
+                if (leg.Ik.Status == Touchdown.Samples.LandingLegs.Animation.TwoBoneIkStatus.TooFar) OutOfReach(svg, view, leg);
         }
 
         /// <summary>A leg that cannot reach its target: a dotted line from the ankle to where it was sent, with the gap in metres.</summary>
@@ -216,8 +216,8 @@ namespace Touchdown.Cli
         }
 
         static string Reach(LegPose leg) =>
-            leg.Ik.Status == Touchdown.Animation.TwoBoneIkStatus.Reached ? "planted"
-            : leg.Ik.Status == Touchdown.Animation.TwoBoneIkStatus.TooFar ? "at full stretch" : "folded";
+            leg.Ik.Status == Touchdown.Samples.LandingLegs.Animation.TwoBoneIkStatus.Reached ? "planted"
+            : leg.Ik.Status == Touchdown.Samples.LandingLegs.Animation.TwoBoneIkStatus.TooFar ? "at full stretch" : "folded";
 
         static void Capsule(Svg svg, Viewport view, Vector2 centre, Vector2 size, string attributes)
         {

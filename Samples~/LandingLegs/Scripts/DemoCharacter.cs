@@ -1,5 +1,5 @@
 using System;
-using Touchdown.Animation;
+using Touchdown.Samples.LandingLegs.Animation;
 using UnityEngine;
 #if TOUCHDOWN_2D_ANIMATION
 using UnityEngine.U2D.IK;

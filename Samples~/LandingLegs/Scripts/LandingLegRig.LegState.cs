@@ -1,5 +1,5 @@
 using System;
-using Touchdown.Animation;
+using Touchdown.Samples.LandingLegs.Animation;
 using UnityEngine;
 using NVector2 = System.Numerics.Vector2;
 

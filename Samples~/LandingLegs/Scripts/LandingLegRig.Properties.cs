@@ -1,4 +1,4 @@
-using Touchdown.Animation;
+using Touchdown.Samples.LandingLegs.Animation;
 using UnityEngine;
 
 namespace Touchdown.Samples.LandingLegs
