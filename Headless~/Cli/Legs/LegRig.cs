@@ -4,7 +4,7 @@ using Touchdown.Samples.LandingLegs.Animation;
 namespace Touchdown.Cli
 {
     /// <summary>
-    /// The Landing Legs sample's character rig (Samples~/LandingLegs, DemoCharacter and LandingLegRig defaults), posed with the
+    /// The Landing Legs sample's character rig (Samples~/LandingLegs: the character's dimensions and the rig's default settings), posed with the
     /// real core as the sample's rig does it: <see cref="LandingFootPlacement"/> through a point <see cref="ReferenceCaster"/>, the
     /// weight from <see cref="LandingFootSettings.BlendWeight"/>, the crouch from <see cref="LandingFootSettings.CrouchPeakDepth"/>,
     /// and the hip drop, air-to-planted blend and <see cref="TwoBoneIk"/> from <see cref="LandingLegPose"/>. Only the figure's
@@ -25,26 +25,16 @@ namespace Touchdown.Cli
         public const float BoneLength = 0.44f;
 
         /// <summary>Ankle above the sole (world units): the sample rig's Ankle Height.</summary>
-        public const float AnkleHeight = 0.08f;
+        public static float AnkleHeight => Legs.AnkleHeight;
 
         /// <summary>Torso centre and head centre above the sole (world units), and their sizes, as the sample draws them.</summary>
         public const float TorsoAboveSole = 1.10f, HeadAboveSole = 1.48f, TorsoWidth = 0.36f, TorsoHeight = 0.56f, HeadRadius = 0.12f;
 
-        /// <summary>The sample rig's foot settings (LandingLegRig's defaults).</summary>
-        public static LandingFootSettings Settings => new LandingFootSettings
-        {
-            StanceWidth = 0.3f,
-            ProbeHeight = 0.5f,
-            ProbeDepth = 0.6f,
-            ProbeAxis = FootProbeAxis.Gravity,
-            LeadTime = 0.25f,
-            CrouchPerSpeed = 0.035f,
-            MaxCrouchDepth = 0.22f,
-            RecoveryTime = 0.35f,
-        };
+        /// <summary>The sample rig's foot settings: the one source the rig's inspector also starts from.</summary>
+        public static LandingFootSettings Settings => LandingFootSettings.Default;
 
-        /// <summary>The sample rig's leg settings (LandingLegRig's defaults: Ankle Height, Air Extension, Max Hip Drop).</summary>
-        public static LandingLegSettings Legs => new LandingLegSettings { AnkleHeight = AnkleHeight, AirExtension = 0.8f, MaxHipDrop = 0.12f };
+        /// <summary>The sample rig's leg settings (Ankle Height, Air Extension, Max Hip Drop, Max Reach Angle): the rig's defaults.</summary>
+        public static LandingLegSettings Legs => LandingLegSettings.Default;
 
         /// <summary>
         /// The pose with the body centre at <paramref name="centre"/>, <paramref name="timeToLand"/> seconds before the predicted

@@ -10,8 +10,8 @@ namespace Touchdown.Cli
     /// </summary>
     internal sealed class LegScene
     {
-        /// <summary>Steepest contact the rig reaches for (degrees from up), as the sample's LandingLegRig (Max Reach Angle).</summary>
-        public const float MaxReachAngle = 60f;
+        /// <summary>Steepest contact the rig reaches for (degrees from up): the sample rig's Max Reach Angle.</summary>
+        public static float MaxReachAngle => LegRig.Legs.MaxReachAngle;
 
         public ScenarioEntry Entry;
         public ModelRun Run;

@@ -1,19 +1,24 @@
+using System;
+
 namespace Touchdown.Samples.LandingLegs.Animation
 {
     /// <summary>
-    /// How the legs prepare for a landing: stance, ground probes, blend lead time and the crouch. Start from <see cref="Default"/>,
-    /// change what you need and call <see cref="Validate"/> where the values are edited (the Unity component in <c>OnValidate</c>);
-    /// <see cref="LandingFootPlacement.Place"/> with invalid settings returns <see cref="LandingFeetStatus.InvalidSettings"/>.
+    /// How the legs prepare for a landing: stance, ground probes, blend lead time and the crouch. The one source of these values:
+    /// the sample's <c>LandingLegRig</c> serializes this struct (its inspector block, initialized and reset to <see cref="Default"/>)
+    /// and the headless CLI poses its figure with <see cref="Default"/>. Start from <see cref="Default"/>, change what you need, and
+    /// where the values are edited call <see cref="Clamped"/> (the component's <c>OnValidate</c>) or check them with
+    /// <see cref="Validate"/>; <see cref="LandingFootPlacement.Place"/> with invalid settings returns <see cref="LandingFeetStatus.InvalidSettings"/>.
     /// </summary>
+    [Serializable]
     public struct LandingFootSettings
     {
-        /// <summary>Distance between the two feet along the surface tangent (world units, [0, <see cref="FootPlacementLimits.MaxStanceWidth"/>]). Default 0.5.</summary>
+        /// <summary>Distance between the two feet along the surface tangent (world units, [0, <see cref="FootPlacementLimits.MaxStanceWidth"/>]). Default 0.3.</summary>
         public float StanceWidth;
 
         /// <summary>How far above the tangent line each foot probe starts, against the probe axis (world units, [0, <see cref="FootPlacementLimits.MaxProbeLength"/>]). The highest step a foot can find. Default 0.5.</summary>
         public float ProbeHeight;
 
-        /// <summary>How far below the tangent line each foot probe ends, along the probe axis (world units, [0, <see cref="FootPlacementLimits.MaxProbeLength"/>]). The deepest drop a foot can find. Default 0.5.</summary>
+        /// <summary>How far below the tangent line each foot probe ends, along the probe axis (world units, [0, <see cref="FootPlacementLimits.MaxProbeLength"/>]). The deepest drop a foot can find. Default 0.6.</summary>
         public float ProbeDepth;
 
         /// <summary>Which way the foot probes cast. Default <see cref="FootProbeAxis.Gravity"/>.</summary>
@@ -22,27 +27,53 @@ namespace Touchdown.Samples.LandingLegs.Animation
         /// <summary>How long before touchdown the IK blend weight starts rising from 0 (seconds, [<see cref="FootPlacementLimits.MinLeadTime"/>, <see cref="FootPlacementLimits.MaxLeadTime"/>]). Default 0.25.</summary>
         public float LeadTime;
 
-        /// <summary>Crouch depth per unit of impact speed along the normal (seconds, i.e. world units per world unit per second; [0, <see cref="FootPlacementLimits.MaxCrouchPerSpeed"/>]). Default 0.04.</summary>
+        /// <summary>Crouch depth per unit of impact speed along the normal (seconds, i.e. world units per world unit per second; [0, <see cref="FootPlacementLimits.MaxCrouchPerSpeed"/>]). Default 0.035.</summary>
         public float CrouchPerSpeed;
 
-        /// <summary>Deepest crouch, whatever the impact (world units, [0, <see cref="FootPlacementLimits.MaxCrouchDepth"/>]). Default 0.3.</summary>
+        /// <summary>Deepest crouch, whatever the impact (world units, [0, <see cref="FootPlacementLimits.MaxCrouchDepth"/>]). Default 0.22.</summary>
         public float MaxCrouchDepth;
 
-        /// <summary>Seconds from touchdown until the crouch is over; it is deepest at a third of it ([<see cref="FootPlacementLimits.MinRecoveryTime"/>, <see cref="FootPlacementLimits.MaxRecoveryTime"/>]). Default 0.3.</summary>
+        /// <summary>Seconds from touchdown until the crouch is over; it is deepest at a third of it ([<see cref="FootPlacementLimits.MinRecoveryTime"/>, <see cref="FootPlacementLimits.MaxRecoveryTime"/>]). Default 0.35.</summary>
         public float RecoveryTime;
 
-        /// <summary>Defaults for a human-sized character in a world measured in metres.</summary>
+        /// <summary>
+        /// Defaults for a human-sized character in a world measured in metres, tuned on the sample's 1.6 m character with
+        /// 0.44 + 0.44 m legs: a 0.3 m stance (about a third of the leg), probes that find a 0.5 m step up and a 0.6 m drop (the
+        /// sample level's steps), a 0.25 s reach, and a crouch of 0.035 m per m/s of impact capped at 0.22 m, over by 0.35 s.
+        /// </summary>
         public static LandingFootSettings Default => new LandingFootSettings
         {
-            StanceWidth = 0.5f,
+            StanceWidth = 0.3f,
             ProbeHeight = 0.5f,
-            ProbeDepth = 0.5f,
+            ProbeDepth = 0.6f,
             ProbeAxis = FootProbeAxis.Gravity,
             LeadTime = 0.25f,
-            CrouchPerSpeed = 0.04f,
-            MaxCrouchDepth = 0.3f,
-            RecoveryTime = 0.3f,
+            CrouchPerSpeed = 0.035f,
+            MaxCrouchDepth = 0.22f,
+            RecoveryTime = 0.35f,
         };
+
+        /// <summary>
+        /// A copy with every field brought into its range (<see cref="FootPlacementLimits"/>): a value beyond a limit becomes the
+        /// limit, a NaN or an undefined <see cref="ProbeAxis"/> takes the <see cref="Default"/> value. The result always passes
+        /// <see cref="Validate"/>. Never throws.
+        /// </summary>
+        /// <returns>The clamped settings.</returns>
+        public LandingFootSettings Clamped()
+        {
+            LandingFootSettings d = Default;
+            return new LandingFootSettings
+            {
+                StanceWidth = Clamp(StanceWidth, 0f, FootPlacementLimits.MaxStanceWidth, d.StanceWidth),
+                ProbeHeight = Clamp(ProbeHeight, 0f, FootPlacementLimits.MaxProbeLength, d.ProbeHeight),
+                ProbeDepth = Clamp(ProbeDepth, 0f, FootPlacementLimits.MaxProbeLength, d.ProbeDepth),
+                ProbeAxis = ProbeAxis == FootProbeAxis.Gravity || ProbeAxis == FootProbeAxis.SurfaceNormal ? ProbeAxis : d.ProbeAxis,
+                LeadTime = Clamp(LeadTime, FootPlacementLimits.MinLeadTime, FootPlacementLimits.MaxLeadTime, d.LeadTime),
+                CrouchPerSpeed = Clamp(CrouchPerSpeed, 0f, FootPlacementLimits.MaxCrouchPerSpeed, d.CrouchPerSpeed),
+                MaxCrouchDepth = Clamp(MaxCrouchDepth, 0f, FootPlacementLimits.MaxCrouchDepth, d.MaxCrouchDepth),
+                RecoveryTime = Clamp(RecoveryTime, FootPlacementLimits.MinRecoveryTime, FootPlacementLimits.MaxRecoveryTime, d.RecoveryTime),
+            };
+        }
 
         /// <summary>Checks every field against <see cref="FootPlacementLimits"/>.</summary>
         /// <returns>The first problem found, or <see cref="FootSettingsProblem.None"/>.</returns>
@@ -86,5 +117,8 @@ namespace Touchdown.Samples.LandingLegs.Animation
             LandingCurves.CrouchDepth(timeSinceContact, CrouchPeakDepth(normalImpactSpeed), RecoveryTime);
 
         static bool InRange(float value, float min, float max) => value >= min && value <= max; // false for NaN
+
+        internal static float Clamp(float value, float min, float max, float fallback) =>
+            float.IsNaN(value) ? fallback : value < min ? min : value > max ? max : value;
     }
 }

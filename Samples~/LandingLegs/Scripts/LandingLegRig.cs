@@ -1,4 +1,3 @@
-using System;
 using Touchdown.Samples.LandingLegs.Animation;
 using UnityEngine;
 
@@ -9,13 +8,16 @@ namespace Touchdown.Samples.LandingLegs
     /// <see cref="LandingFootPlacement"/> picks a target for each foot (probed onto the real ground), the IK weight rises along
     /// <see cref="LandingCurves.BlendWeight"/> over the lead time, a <see cref="CriticalSpring2D"/> keeps a flickering prediction from
     /// shaking the feet, and after touchdown the pelvis crouches by an amount that grows with the impact speed along the normal.
-    /// While the feet are planted the pelvis also drops (up to <c>Max Hip Drop</c>) so the lower foot on a slope or step reaches.
-    /// Standing, the feet stay planted under the body; with nothing to land on, the legs hang in their air pose.
+    /// While the feet are planted the pelvis also drops (up to <see cref="LandingLegSettings.MaxHipDrop"/>) so the lower foot on a
+    /// slope or step reaches. Standing, the feet stay planted under the body; with nothing to land on, the legs hang in their air pose.
     /// </summary>
     /// <remarks>
+    /// This file is the component: its serialized setup and settings and what scripts read back. <c>LandingLegRig.Reach.cs</c> is
+    /// the per-frame work (contact, feet, weight, crouch, pelvis); <see cref="LegState"/> measures, poses and turns one leg.
     /// Runs in <c>LateUpdate</c> at execution order <see cref="ExecutionOrder"/>: after the Animator, before 2D Animation's
-    /// IKManager2D (order −2 in 2D Animation 9, −10 in newer versions), so LimbSolver2D targets set here are solved in the same frame. Nothing is allocated per frame.
-    /// The built-in solver (<see cref="TwoBoneIk"/>) sets the bones' world Z rotations; bones need uniform positive scale.
+    /// IKManager2D (order −2 in 2D Animation 9, −10 in newer versions), so LimbSolver2D targets set here are solved in the same
+    /// frame. Nothing is allocated per frame. The built-in solver (<see cref="TwoBoneIk"/>) sets the bones' world Z rotations;
+    /// bones need uniform positive scale.
     /// </remarks>
     [AddComponentMenu("Touchdown/Samples/Landing Leg Rig")]
     [DisallowMultipleComponent]
@@ -27,11 +29,6 @@ namespace Touchdown.Samples.LandingLegs
         /// later versions; an equal order would leave the two in undefined order), after default-order scripts' Update.
         /// </summary>
         public const int ExecutionOrder = -30;
-
-        const float k_MaxLength = 10f;          // world units
-        const float k_MaxHalfLife = 1f;         // seconds
-        const float k_MinReleaseTime = 0.01f;   // seconds
-        const float k_MaxReleaseTime = 2f;      // seconds
 
         [Header("Setup")]
         [SerializeField, Tooltip("The predictor whose landing the legs reach for. Empty: the one on this GameObject.")]
@@ -49,64 +46,63 @@ namespace Touchdown.Samples.LandingLegs
         [SerializeField, Tooltip("Face the horizontal velocity (flips the knees). Off: set FacingRight from your controller.")]
         bool m_FaceVelocity = true;
 
-        [Header("Feet")]
-        [SerializeField, Tooltip("Distance between the feet along the landing surface (world units).")]
-        [Range(0f, 2f)]
-        float m_StanceWidth = 0.3f;
+        [Header("Settings")]
+        [SerializeField, Tooltip("Stance, foot probes, lead time and crouch (world units and seconds), as LandingFootPlacement uses them.")]
+        LandingFootSettings m_Feet = LandingFootSettings.Default;
 
-        [SerializeField, Tooltip("How far above the landing point each foot probe starts: the highest step a foot finds (world units).")]
-        [Range(0f, 2f)]
-        float m_ProbeHeight = 0.5f;
+        [SerializeField, Tooltip("Ankle height, air pose, hip drop, steepest reachable surface, target smoothing and release time.")]
+        LandingLegSettings m_Legs = LandingLegSettings.Default;
 
-        [SerializeField, Tooltip("How far below the landing point each foot probe reaches: the deepest drop a foot finds (world units).")]
-        [Range(0f, 2f)]
-        float m_ProbeDepth = 0.6f;
+#if TOUCHDOWN_2D_ANIMATION
+        [Header("2D Animation")]
+        [SerializeField, Tooltip("Solve the legs' LimbSolver2D here, right after moving their targets. Off: an IKManager2D above them solves (order -2).")]
+        bool m_UpdateLimbSolvers;
 
-        [SerializeField, Tooltip("Gravity: probe straight down (steps, ledges). Surface Normal: probe perpendicular to the landing surface.")]
-        FootProbeAxis m_ProbeAxis = FootProbeAxis.Gravity;
+        /// <summary>True to run each leg's LimbSolver2D from the rig instead of leaving it to an IKManager2D.</summary>
+        public bool UpdateLimbSolvers { get => m_UpdateLimbSolvers; set => m_UpdateLimbSolvers = value; }
+#endif
 
-        [SerializeField, Tooltip("Height of the ankle above the sole: the foot transform is placed this far above the ground (world units).")]
-        [Range(0f, 1f)]
-        float m_AnkleHeight = 0.08f;
+        /// <summary>Stance, probes, lead time and crouch the rig places the feet with; assigning clamps each field into its range.</summary>
+        public LandingFootSettings FootSettings { get => m_Feet; set => m_Feet = value.Clamped(); }
 
-        [SerializeField, Tooltip("Steepest landing surface the legs reach for (degrees from up). Steeper contacts (walls) keep the air pose.")]
-        [Range(0f, 90f)]
-        float m_MaxReachAngle = 60f;
+        /// <summary>Ankle height, air pose, hip drop, reach angle, smoothing and release (see <see cref="LandingLegSettings"/>); assigning clamps.</summary>
+        public LandingLegSettings LegSettings { get => m_Legs; set => m_Legs = value.Clamped(); }
 
-        [Header("Timing")]
-        [SerializeField, Tooltip("Seconds before touchdown the legs start reaching; the weight eases from 0 to 1 over this time.")]
-        [Range(FootPlacementLimits.MinLeadTime, 1f)]
-        float m_LeadTime = 0.25f;
+        /// <summary>The predictor read every frame (found on this GameObject when none is assigned).</summary>
+        public LandingPredictor Predictor => m_Predictor;
 
-        [SerializeField, Tooltip("Smoothing of the foot targets (seconds for half the distance to a new target). 0: no smoothing.")]
-        [Range(0f, 0.3f)]
-        float m_TargetHalfLife = 0.05f;
+        /// <summary>The leg in front (takes the foot on the facing side).</summary>
+        public LegChain FrontLeg => m_FrontLeg;
 
-        [SerializeField, Tooltip("Seconds for the weight to fall back to 0 when the landing disappears or the body takes off.")]
-        [Range(k_MinReleaseTime, 1f)]
-        float m_ReleaseTime = 0.12f;
+        /// <summary>The leg behind.</summary>
+        public LegChain BackLeg => m_BackLeg;
 
-        [Header("Crouch")]
-        [SerializeField, Tooltip("Crouch depth per m/s of impact speed into the surface (seconds).")]
-        [Range(0f, 0.2f)]
-        float m_CrouchPerSpeed = 0.035f;
+        /// <summary>True when the character faces +X. Set it from a controller when <c>Face Velocity</c> is off.</summary>
+        public bool FacingRight { get => m_FacingRight; set => m_FacingRight = value; }
 
-        [SerializeField, Tooltip("Deepest crouch, whatever the impact (world units).")]
-        [Range(0f, 1f)]
-        float m_MaxCrouchDepth = 0.22f;
+        /// <summary>+1 facing +X, −1 facing −X.</summary>
+        public float FacingSign => m_FacingRight ? 1f : -1f;
 
-        [SerializeField, Tooltip("Seconds from touchdown until the crouch is over; it is deepest at a third of it.")]
-        [Range(FootPlacementLimits.MinRecoveryTime, 2f)]
-        float m_RecoveryTime = 0.35f;
+        /// <summary>What the legs are doing this frame.</summary>
+        public LegPhase Phase => m_Phase;
 
-        [SerializeField, Tooltip("Lower the pelvis up to this much while the feet are planted, so the lower foot on a slope or step reaches the ground (world units).")]
-        [Range(0f, 0.5f)]
-        float m_MaxHipDrop = 0.12f;
+        /// <summary>IK weight applied this frame, in [0, 1]: the blend from the air pose (0) to the planted feet (1).</summary>
+        public float Weight => m_Weight;
 
-        [Header("Air pose")]
-        [SerializeField, Tooltip("Air pose leg length as a fraction of the full leg, along the rest pose's hip-to-foot direction.")]
-        [Range(0.3f, 1f)]
-        float m_AirExtension = 0.8f;
+        /// <summary>How far the crouch lowers the pelvis this frame (world units, ≥ 0); <see cref="HipDrop"/> comes on top.</summary>
+        public float CrouchDepth => m_CrouchDepth;
+
+        /// <summary>How far the pelvis is lowered this frame so that the lower planted foot can be reached (world units, ≥ 0).</summary>
+        public float HipDrop => m_HipDrop;
+
+        /// <summary>The last foot placement (status None before the first landing).</summary>
+        public LandingFeet LastFeet => m_LastFeet;
+
+        /// <summary>Where the front ankle is sent this frame (world units), before the IK clamps it to the leg's reach.</summary>
+        public Vector2 FrontTarget => m_Front.Pose.Target.ToUnity();
+
+        /// <summary>Where the back ankle is sent this frame (world units).</summary>
+        public Vector2 BackTarget => m_Back.Pose.Target.ToUnity();
 
         /// <summary>
         /// Sets up the rig from code (what the inspector fields do). The legs are measured again on the next frame, as they are
@@ -127,24 +123,12 @@ namespace Touchdown.Samples.LandingLegs
             m_Initialized = false;
         }
 
-        /// <summary>Puts every setting back to its default (the inspector's Reset).</summary>
+        /// <summary>Puts every setting back to its default (the inspector's Reset): <see cref="LandingFootSettings.Default"/> and <see cref="LandingLegSettings.Default"/>.</summary>
         public void RestoreDefaults()
         {
             m_FaceVelocity = true;
-            m_StanceWidth = 0.3f;
-            m_ProbeHeight = 0.5f;
-            m_ProbeDepth = 0.6f;
-            m_ProbeAxis = FootProbeAxis.Gravity;
-            m_AnkleHeight = 0.08f;
-            m_MaxReachAngle = 60f;
-            m_LeadTime = 0.25f;
-            m_TargetHalfLife = 0.05f;
-            m_ReleaseTime = 0.12f;
-            m_CrouchPerSpeed = 0.035f;
-            m_MaxCrouchDepth = 0.22f;
-            m_RecoveryTime = 0.35f;
-            m_MaxHipDrop = 0.12f;
-            m_AirExtension = 0.8f;
+            m_Feet = LandingFootSettings.Default;
+            m_Legs = LandingLegSettings.Default;
         }
 
         void Reset()
@@ -155,21 +139,8 @@ namespace Touchdown.Samples.LandingLegs
 
         void OnValidate()
         {
-            m_StanceWidth = Clamp(m_StanceWidth, 0f, FootPlacementLimits.MaxStanceWidth, 0.3f);
-            m_ProbeHeight = Clamp(m_ProbeHeight, 0f, FootPlacementLimits.MaxProbeLength, 0.5f);
-            m_ProbeDepth = Clamp(m_ProbeDepth, 0f, FootPlacementLimits.MaxProbeLength, 0.6f);
-            m_AnkleHeight = Clamp(m_AnkleHeight, 0f, k_MaxLength, 0.08f);
-            m_MaxReachAngle = Clamp(m_MaxReachAngle, 0f, 90f, 60f);
-            m_LeadTime = Clamp(m_LeadTime, FootPlacementLimits.MinLeadTime, FootPlacementLimits.MaxLeadTime, 0.25f);
-            m_TargetHalfLife = Clamp(m_TargetHalfLife, 0f, k_MaxHalfLife, 0.05f);
-            m_ReleaseTime = Clamp(m_ReleaseTime, k_MinReleaseTime, k_MaxReleaseTime, 0.12f);
-            m_CrouchPerSpeed = Clamp(m_CrouchPerSpeed, 0f, FootPlacementLimits.MaxCrouchPerSpeed, 0.035f);
-            m_MaxCrouchDepth = Clamp(m_MaxCrouchDepth, 0f, FootPlacementLimits.MaxCrouchDepth, 0.22f);
-            m_RecoveryTime = Clamp(m_RecoveryTime, FootPlacementLimits.MinRecoveryTime, FootPlacementLimits.MaxRecoveryTime, 0.35f);
-            m_MaxHipDrop = Clamp(m_MaxHipDrop, 0f, k_MaxLength, 0.12f);
-            m_AirExtension = Clamp(m_AirExtension, 0.3f, 1f, 0.8f);
-            if (!Enum.IsDefined(typeof(FootProbeAxis), m_ProbeAxis))
-                m_ProbeAxis = FootProbeAxis.Gravity;
+            m_Feet = m_Feet.Clamped();
+            m_Legs = m_Legs.Clamped();
         }
 
         // The rest pose is measured once (the legs are posed after that); disabling hands the pelvis back at rest.
@@ -190,11 +161,13 @@ namespace Touchdown.Samples.LandingLegs
             Reach(deltaTime);
             UpdatePelvis();
             Compose();
-            Solve(m_FrontLeg, ref m_Front);
-            Solve(m_BackLeg, ref m_Back);
+#if TOUCHDOWN_2D_ANIMATION
+            m_Front.Apply(m_FrontLeg, BendOf(m_FrontLeg), m_UpdateLimbSolvers);
+            m_Back.Apply(m_BackLeg, BendOf(m_BackLeg), m_UpdateLimbSolvers);
+#else
+            m_Front.Apply(m_FrontLeg);
+            m_Back.Apply(m_BackLeg);
+#endif
         }
-
-        static float Clamp(float value, float min, float max, float fallback) =>
-            float.IsNaN(value) ? fallback : value < min ? min : value > max ? max : value;
     }
 }

@@ -88,7 +88,7 @@ namespace Touchdown.Samples.LandingLegs
                 return;
             m_Grounded = TouchesGround();
             m_GroundedTime = m_Grounded ? m_GroundedTime + Time.fixedDeltaTime : 0f;
-            Vector2 velocity = m_Body.GetLinearVelocity();
+            Vector2 velocity = BodyVelocity.Get(m_Body);
             if (m_Grounded)
                 velocity.x = m_Move * m_RunSpeed;
             else if (m_Move != 0f)
@@ -99,7 +99,7 @@ namespace Touchdown.Samples.LandingLegs
             else if (m_Grounded && m_AutoJump && m_GroundedTime >= m_AutoJumpDelay)
                 velocity = AutoHop();
             m_JumpQueued = false;
-            m_Body.SetLinearVelocity(velocity);
+            BodyVelocity.Set(m_Body, velocity);
         }
 
         Vector2 AutoHop()
