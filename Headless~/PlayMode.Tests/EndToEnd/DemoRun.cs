@@ -1,4 +1,6 @@
+using System;
 using System.Collections.Generic;
+using System.IO;
 using Touchdown.Samples.LandingLegs;
 using UnityEngine;
 using UnityTwin;
@@ -6,9 +8,10 @@ using UnityTwin;
 namespace Touchdown.Tests.Headless
 {
     /// <summary>
-    /// The Landing Legs sample scene as Unity would play it: a "Main Camera", a GameObject with <see cref="LandingLegsDemo"/>,
-    /// physics in SimulationMode2D.FixedUpdate, one frame per fixed step. Records every frame's rig state after LateUpdate and
-    /// every OnCollisionEnter2D of the character.
+    /// The Landing Legs sample scene as Unity would play it: Samples~/LandingLegs/LandingLegs.unity loaded as authored (the
+    /// camera, the level's colliders and the configured character, through the twin's <see cref="SceneLoader"/>), physics in
+    /// SimulationMode2D.FixedUpdate, one frame per fixed step. Records every frame's rig state after LateUpdate and every
+    /// OnCollisionEnter2D of the character.
     /// </summary>
     public sealed class DemoRun
     {
@@ -45,14 +48,35 @@ namespace Touchdown.Tests.Headless
         /// <summary>The character's predictor, after the first frame.</summary>
         public LandingPredictor Predictor { get; private set; }
 
-        /// <summary>Builds the scene and runs <paramref name="frames"/> frames.</summary>
+        /// <summary>The package root (the folder holding package.json), found upwards from the test assembly.</summary>
+        public static string PackageRoot
+        {
+            get
+            {
+                for (DirectoryInfo dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
+                {
+                    if (File.Exists(Path.Combine(dir.FullName, "package.json")) && Directory.Exists(Path.Combine(dir.FullName, "Samples~")))
+                        return dir.FullName;
+                }
+                throw new DirectoryNotFoundException("no package.json above " + AppContext.BaseDirectory);
+            }
+        }
+
+        /// <summary>The sample scene file.</summary>
+        public static string ScenePath => Path.Combine(PackageRoot, "Samples~", "LandingLegs", "LandingLegs.unity");
+
+        /// <summary>Loads the sample scene into the twin (the package's and the sample's scripts resolved by their metas).</summary>
+        /// <returns>The scene's GameObjects, in file order.</returns>
+        public static List<GameObject> LoadScene() =>
+            SceneLoader.Load(ScenePath, PackageRoot, typeof(LandingLegsDemo).Assembly, typeof(LandingPredictor).Assembly);
+
+        /// <summary>Loads the scene and runs <paramref name="frames"/> frames.</summary>
         /// <param name="frames">Frames (each one fixed step of 0.02 s).</param>
         /// <param name="recordLines">True to copy every LineRenderer's points each frame.</param>
         /// <param name="beforeFirstFrame">Called after the scene objects exist, before the first frame.</param>
         public void Run(int frames, bool recordLines = false, System.Action beforeFirstFrame = null)
         {
-            new GameObject("Main Camera").AddComponent<Camera>();
-            new GameObject("Landing Legs Demo").AddComponent<LandingLegsDemo>();
+            LoadScene();
             beforeFirstFrame?.Invoke();
             PlayerLoop.AfterFixedStep += () =>
             {

@@ -1,5 +1,4 @@
 using System;
-using Touchdown.Samples.LandingLegs.Animation;
 using UnityEngine;
 #if TOUCHDOWN_2D_ANIMATION
 using UnityEngine.U2D.IK;
@@ -8,96 +7,44 @@ using UnityEngine.U2D.IK;
 namespace Touchdown.Samples.LandingLegs
 {
     /// <summary>
-    /// Builds the demo character in code: a dynamic Rigidbody2D with a 0.5 × 1.6 m CapsuleCollider2D, a <see cref="LandingPredictor"/>
-    /// (casting that capsule), the <see cref="LandingLegsCharacter"/> controller and a <see cref="LandingLegRig"/> over two
-    /// 0.44 + 0.44 m legs whose hips sit 0.92 m above the soles. The headless CLI's <c>legs</c> command draws the same rig.
+    /// Draws the authored character (the Character object in LandingLegs.unity: a 0.5 × 1.6 m capsule whose hips sit 0.92 m above
+    /// the soles on 0.44 + 0.44 m legs): a torso and a head under the rig's pelvis, a <see cref="LegLineView"/> per leg, and, when
+    /// asked, the prediction views (the package's <see cref="LandingArcRenderer"/> with a contact ring, and the sample's
+    /// <see cref="FootTargetView"/>). With 2D Animation it can hand the legs to LimbSolver2D components. The headless CLI's
+    /// <c>legs</c> command draws the same figure.
     /// </summary>
     static class DemoCharacter
     {
-        /// <summary>Capsule width and height (world units).</summary>
-        public static readonly Vector2 Size = new Vector2(0.5f, 1.6f);
-
-        /// <summary>Hip joint height above the capsule's centre (world units): 0.92 above the sole.</summary>
-        public const float HipHeight = 0.12f;
-
-        /// <summary>Hip → knee and knee → ankle (world units).</summary>
-        public const float BoneLength = 0.44f;
-
-        /// <summary>Ankle above the sole (world units), also the rig's Ankle Height.</summary>
-        public const float AnkleHeight = 0.08f;
-
-        /// <summary>Creates the character under <paramref name="parent"/> at <paramref name="position"/> (world units).</summary>
-        /// <returns>The character's controller (on the root, with the Rigidbody2D, predictor and rig).</returns>
-        public static LandingLegsCharacter Build(Transform parent, Vector2 position, Material material, bool showPrediction, bool useLimbSolver2D)
+        /// <summary>Adds the drawing objects (and optional solvers) to the character of <paramref name="rig"/>.</summary>
+        public static void Decorate(LandingLegRig rig, Material material, bool showPrediction, bool useLimbSolver2D)
         {
-            var root = new GameObject("Character");
-            root.transform.SetParent(parent, false);
-            root.transform.position = position;
-
-            Rigidbody2D body = root.AddComponent<Rigidbody2D>();
-            body.freezeRotation = true;
-            body.interpolation = RigidbodyInterpolation2D.Interpolate;
-            CapsuleCollider2D capsule = root.AddComponent<CapsuleCollider2D>();
-            capsule.size = Size;
-            capsule.direction = CapsuleDirection2D.Vertical;
-            var grip = new PhysicsMaterial2D("Character Grip") { friction = 1f, bounciness = 0f };
-            capsule.sharedMaterial = grip; // holds the character on the 21.8° slopes (mixed friction √(1 × 0.4) > tan 21.8°)
-            LandingPredictor predictor = root.AddComponent<LandingPredictor>();
-            LandingLegsCharacter controller = root.AddComponent<LandingLegsCharacter>();
-
-            // Pelvis (lowered by the crouch) → torso, head and both hips; each hip → knee → ankle, authored facing +X.
-            var pelvis = new GameObject("Pelvis").transform;
-            pelvis.SetParent(root.transform, false);
-            DemoArt.MeshObject("Torso", pelvis, new Vector2(0f, 0.3f), DemoArt.Capsule(0.36f, 0.56f, DemoArt.Body), material, 3);
-            DemoArt.MeshObject("Head", pelvis, new Vector2(0f, 0.68f), DemoArt.Capsule(0.24f, 0.24f, DemoArt.Body), material, 3);
-            LegChain front = Leg("Front", pelvis, 0.04f);
-            LegChain back = Leg("Back", pelvis, -0.04f);
-
-            LandingLegRig rig = root.AddComponent<LandingLegRig>();
-            rig.Configure(predictor, pelvis, front, back);
+            Transform root = rig.transform;
+            Transform body = rig.Pelvis != null ? rig.Pelvis : root;
+            DemoArt.MeshObject("Torso", body, new Vector2(0f, 0.3f), DemoArt.Capsule(0.36f, 0.56f, DemoArt.Body), material, 3);
+            DemoArt.MeshObject("Head", body, new Vector2(0f, 0.68f), DemoArt.Capsule(0.24f, 0.24f, DemoArt.Body), material, 3);
 #if TOUCHDOWN_2D_ANIMATION
-            if (useLimbSolver2D)
+            if (useLimbSolver2D && rig.FrontLeg.IsComplete && rig.BackLeg.IsComplete)
             {
-                front.LimbSolver = LimbSolver(root.transform, front);
-                back.LimbSolver = LimbSolver(root.transform, back);
+                rig.FrontLeg.LimbSolver = LimbSolver(root, rig.FrontLeg);
+                rig.BackLeg.LimbSolver = LimbSolver(root, rig.BackLeg);
                 rig.UpdateLimbSolvers = true; // no IKManager2D in this scene: the rig runs the solvers itself
-                rig.Configure(predictor, pelvis, front, back);
+                rig.Configure(rig.Predictor, rig.Pelvis, rig.FrontLeg, rig.BackLeg);
             }
 #endif
-
-            View("Front Leg View", root.transform, rig, true, material, DemoArt.FrontLeg, 4);
-            View("Back Leg View", root.transform, rig, false, material, DemoArt.BackLeg, 2);
+            View("Front Leg View", root, rig, true, material, DemoArt.FrontLeg, 4);
+            View("Back Leg View", root, rig, false, material, DemoArt.BackLeg, 2);
             if (!showPrediction)
-                return controller;
+                return;
             // The package's arc renderer draws the flight and moves a ring to the contact; the sample's view adds the foot targets.
             var prediction = new GameObject("Prediction View");
-            prediction.transform.SetParent(root.transform, false);
+            prediction.transform.SetParent(root, false);
             LineRenderer arcLine = DemoArt.Line("Arc", prediction.transform, material, DemoArt.Prediction, 0.025f, 5);
             LandingArcRenderer arc = arcLine.gameObject.AddComponent<LandingArcRenderer>();
-            arc.Predictor = predictor;
+            arc.Predictor = rig.Predictor;
             arc.HideWhenNoLanding = true;
             arc.LandingMarker = Ring(prediction.transform, material).transform;
             prediction.AddComponent<FootTargetView>().Configure(rig,
                 DemoArt.Line("Foot Targets", prediction.transform, material, DemoArt.Prediction, 0.06f, 5), arc);
-            return controller;
-        }
-
-        // Rest pose, standing: the ankle 0.84 m below the hip (AnkleHeight above the sole), the knee 0.131 m forward so that
-        // both bones are BoneLength long: √(0.44² − 0.42²) = 0.131.
-        static LegChain Leg(string name, Transform pelvis, float x)
-        {
-            Transform hip = Bone(name + " Hip", pelvis, new Vector2(x, HipHeight));
-            Transform knee = Bone(name + " Knee", hip, new Vector2(0.131f, -0.42f));
-            Transform foot = Bone(name + " Foot", knee, new Vector2(-0.131f, -0.42f));
-            return new LegChain(hip, knee, foot, BendDirection.CounterClockwise);
-        }
-
-        static Transform Bone(string name, Transform parent, Vector2 localPosition)
-        {
-            Transform bone = new GameObject(name).transform;
-            bone.SetParent(parent, false);
-            bone.localPosition = localPosition;
-            return bone;
         }
 
         static void View(string name, Transform root, LandingLegRig rig, bool front, Material material, Color color, int order)
@@ -106,8 +53,7 @@ namespace Touchdown.Samples.LandingLegs
             view.transform.SetParent(root, false);
             view.AddComponent<LegLineView>().Configure(rig, front,
                 DemoArt.Line("Leg", view.transform, material, color, 0.09f, order),
-                DemoArt.Line("Sole", view.transform, material, color, 0.06f, order),
-                AnkleHeight);
+                DemoArt.Line("Sole", view.transform, material, color, 0.06f, order));
         }
 
         // A ring of radius 0.1 m in its own space: the arc renderer moves it to the contact point.

@@ -71,6 +71,9 @@ namespace Touchdown.Samples.LandingLegs
         /// <summary>The predictor read every frame (found on this GameObject when none is assigned).</summary>
         public LandingPredictor Predictor => m_Predictor;
 
+        /// <summary>The crouch transform (lowered after touchdown), or null.</summary>
+        public Transform Pelvis => m_Pelvis;
+
         /// <summary>The leg in front (takes the foot on the facing side).</summary>
         public LegChain FrontLeg => m_FrontLeg;
 

@@ -3,20 +3,25 @@ using UnityEngine;
 namespace Touchdown.Samples.LandingLegs
 {
     /// <summary>
-    /// The sample scene's only script: at Start it builds the level (slopes, steps, a pit and stairs) and the character (a
-    /// Rigidbody2D capsule with a <see cref="LandingPredictor"/>, the <see cref="LandingLegsCharacter"/> controller and a
-    /// <see cref="LandingLegRig"/> drawn with LineRenderers), and points the camera at it. Everything is made from code, so the
-    /// scene file stays a few lines of YAML and the sample needs no sprites, prefabs or extra packages.
+    /// Dresses the sample scene when it plays. The level (an EdgeCollider2D ground profile and three BoxCollider2D stairs) and the
+    /// character (a Rigidbody2D capsule with a configured <see cref="LandingPredictor"/>, the <see cref="LandingLegsCharacter"/>
+    /// controller and a <see cref="LandingLegRig"/> over its leg bones) are authored in the scene, so the Inspector and the
+    /// Edit-mode jump preview show them; at Start this adds what only exists at run time: the meshes and LineRenderers that draw
+    /// the level, the body and the legs, the prediction views, and (with 2D Animation, when asked) LimbSolver2D components.
+    /// The sample needs no sprites, prefabs or extra packages.
     /// </summary>
     [AddComponentMenu("Touchdown/Samples/Landing Legs Demo")]
     [DisallowMultipleComponent]
     public sealed class LandingLegsDemo : MonoBehaviour
     {
-        [SerializeField, Tooltip("The camera that follows the character. Empty: Camera.main.")]
-        Camera m_Camera;
+        [SerializeField, Tooltip("The level whose EdgeCollider2D and BoxCollider2D children are drawn.")]
+        Transform m_Level;
 
-        [SerializeField, Tooltip("Start with the auto-jump on (J toggles it while playing).")]
-        bool m_AutoJump = true;
+        [SerializeField, Tooltip("The character whose body, legs and prediction are drawn.")]
+        LandingLegRig m_Character;
+
+        [SerializeField, Tooltip("The camera whose background takes the demo's sky colour. Empty: Camera.main.")]
+        Camera m_Camera;
 
         [SerializeField, Tooltip("Draw the predicted path, contact point and foot targets while the character is in the air.")]
         bool m_ShowPrediction = true;
@@ -26,10 +31,15 @@ namespace Touchdown.Samples.LandingLegs
         bool m_UseLimbSolver2D;
 #endif
 
+        /// <summary>The level drawn at Start (its EdgeCollider2D and BoxCollider2D children).</summary>
+        public Transform Level { get => m_Level; set => m_Level = value; }
+
+        /// <summary>The character drawn at Start.</summary>
+        public LandingLegRig Character { get => m_Character; set => m_Character = value; }
+
         void Reset()
         {
             m_Camera = Camera.main;
-            m_AutoJump = true;
             m_ShowPrediction = true;
 #if TOUCHDOWN_2D_ANIMATION
             m_UseLimbSolver2D = false;
@@ -39,23 +49,19 @@ namespace Touchdown.Samples.LandingLegs
         void Start()
         {
             Material material = DemoArt.CreateMaterial(this);
-            DemoLevel.Build(transform, material);
-            bool limbSolver = false;
+            if (m_Level != null)
+                DemoLevel.Decorate(m_Level, material);
+            if (m_Character != null)
+            {
+                bool limbSolver = false;
 #if TOUCHDOWN_2D_ANIMATION
-            limbSolver = m_UseLimbSolver2D;
+                limbSolver = m_UseLimbSolver2D;
 #endif
-            Vector2 origin = transform.position;
-            LandingLegsCharacter character = DemoCharacter.Build(transform, origin + DemoLevel.Start, material, m_ShowPrediction, limbSolver);
-            character.AutoJump = m_AutoJump;
-            character.AutoJumpRange = new Vector2(origin.x + DemoLevel.HopRange.x, origin.x + DemoLevel.HopRange.y);
-
+                DemoCharacter.Decorate(m_Character, material, m_ShowPrediction, limbSolver);
+            }
             Camera view = m_Camera != null ? m_Camera : Camera.main;
-            if (view == null)
-                return;
-            view.backgroundColor = DemoArt.Sky;
-            if (!view.TryGetComponent(out CameraFollow2D follow))
-                follow = view.gameObject.AddComponent<CameraFollow2D>();
-            follow.Target = character.transform;
+            if (view != null)
+                view.backgroundColor = DemoArt.Sky;
         }
     }
 }

@@ -28,23 +28,17 @@ namespace Touchdown.Samples.LandingLegs
         [Min(0f)]
         float m_SoleLength = 0.26f;
 
-        [SerializeField, Tooltip("How far the sole sits below the ankle (world units): the rig's Ankle Height.")]
-        [Min(0f)]
-        float m_AnkleHeight = 0.08f;
-
         /// <summary>Sets the view up from code.</summary>
         /// <param name="rig">The rig.</param>
         /// <param name="front">True for the front leg.</param>
         /// <param name="leg">Line for the leg (its position count is set here).</param>
-        /// <param name="sole">Line for the sole.</param>
-        /// <param name="ankleHeight">Sole depth below the ankle (world units).</param>
-        public void Configure(LandingLegRig rig, bool front, LineRenderer leg, LineRenderer sole, float ankleHeight)
+        /// <param name="sole">Line for the sole (drawn the rig's Ankle Height below the ankle).</param>
+        public void Configure(LandingLegRig rig, bool front, LineRenderer leg, LineRenderer sole)
         {
             m_Rig = rig;
             m_Front = front;
             m_Leg = leg;
             m_Sole = sole;
-            m_AnkleHeight = ankleHeight;
         }
 
         void LateUpdate()
@@ -66,7 +60,7 @@ namespace Touchdown.Samples.LandingLegs
             var along = new Vector2(MathF.Cos(radians), MathF.Sin(radians)) * m_Rig.FacingSign;
             var up = new Vector2(-MathF.Sin(radians), MathF.Cos(radians));
             Vector2 ankle = leg.Foot.position;
-            Vector2 sole = ankle - up * m_AnkleHeight;
+            Vector2 sole = ankle - up * m_Rig.LegSettings.AnkleHeight;
             float z = leg.Foot.position.z;
             Vector2 heel = sole - along * (m_SoleLength / 3f);
             Vector2 toe = sole + along * (2f * m_SoleLength / 3f);
