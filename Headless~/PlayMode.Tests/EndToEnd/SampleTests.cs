@@ -56,12 +56,55 @@ namespace Touchdown.Tests.Headless
                 Assert.That(f.Weight, Is.GreaterThan(0.9f), where);
                 Assert.That((f.FrontFoot - f.FrontTarget).magnitude, Is.LessThan(0.01f), "front ankle on its target, " + where);
                 Assert.That((f.BackFoot - f.BackTarget).magnitude, Is.LessThan(0.01f), "back ankle on its target, " + where);
-                float reach = 0.5f * 0.3f + 0.08f + 0.05f;
+                float reach = 0.5f * run.Rig.FootSettings.StanceWidth + run.Rig.LegSettings.AnkleHeight + 0.05f;
                 Assert.That((f.FrontTarget - f.Prediction.Point).magnitude, Is.LessThan(reach), "front target near the prediction, " + where);
                 Assert.That((f.BackTarget - f.Prediction.Point).magnitude, Is.LessThan(reach), "back target near the prediction, " + where);
                 Assert.That((f.Prediction.Point - landing.Point).magnitude, Is.LessThan(0.2f), "prediction near the engine's contact, " + where);
             }
             Assert.That(checkedLandings, Is.GreaterThanOrEqualTo(3));
+        }
+
+        /// <summary>
+        /// The scene as the Editor shows it before Play: the authored level (one ground profile, three stairs) and the character
+        /// with its predictor, controller and rig wired to its bones, with the settings' one source of defaults and no art yet.
+        /// </summary>
+        [Test]
+        public void Scene_BeforePlay_HoldsTheAuthoredLevelAndConfiguredCharacter()
+        {
+            DemoRun.LoadScene();
+
+            LandingLegRig rig = Single<LandingLegRig>();
+            Assert.That(rig.Predictor, Is.SameAs(rig.GetComponent<LandingPredictor>()), "the rig follows the character's own predictor");
+            Assert.That(rig.GetComponent<LandingLegsCharacter>(), Is.Not.Null);
+            Assert.That(rig.FootSettings, Is.EqualTo(Touchdown.Samples.LandingLegs.Animation.LandingFootSettings.Default));
+            Assert.That(rig.LegSettings, Is.EqualTo(Touchdown.Samples.LandingLegs.Animation.LandingLegSettings.Default));
+            foreach (LegChain leg in new[] { rig.FrontLeg, rig.BackLeg })
+            {
+                Assert.That(leg.IsComplete, Is.True);
+                Assert.That(leg.Foot.IsChildOf(leg.Knee) && leg.Knee.IsChildOf(leg.Hip) && leg.Hip.IsChildOf(rig.Pelvis), Is.True,
+                    "pelvis → hip → knee → foot");
+                // Rest pose: both bones 0.44 m (√(0.131² + 0.42²)), the ankle 0.84 m under the hip.
+                Assert.That(((Vector2)(leg.Knee.position - leg.Hip.position)).magnitude, Is.EqualTo(0.44f).Within(1e-3f));
+                Assert.That(((Vector2)(leg.Foot.position - leg.Knee.position)).magnitude, Is.EqualTo(0.44f).Within(1e-3f));
+                Assert.That(leg.Hip.position.y - leg.Foot.position.y, Is.EqualTo(0.84f).Within(1e-5f));
+            }
+            CapsuleCollider2D capsule = rig.GetComponent<CapsuleCollider2D>();
+            Assert.That(capsule.size, Is.EqualTo(new Vector2(0.5f, 1.6f)));
+            Assert.That(capsule.sharedMaterial.friction, Is.EqualTo(1f), "the grip material asset, referenced by guid");
+            Assert.That(rig.GetComponent<Rigidbody2D>().freezeRotation, Is.True);
+
+            EdgeCollider2D ground = Single<EdgeCollider2D>();
+            Assert.That(ground.points.Length, Is.EqualTo(19));
+            Assert.That(SceneGraph.Objects.Count(o => o.GetComponent<BoxCollider2D>() != null), Is.EqualTo(3), "three stairs");
+            Assert.That(SceneGraph.Objects.Count(o => o.GetComponent<MeshRenderer>() != null || o.GetComponent<LineRenderer>() != null), Is.Zero,
+                "art is added when the scene plays, not stored in it");
+        }
+
+        static T Single<T>() where T : Component
+        {
+            List<T> found = SceneGraph.Objects.Select(o => o.GetComponent<T>()).Where(c => c != null).ToList();
+            Assert.That(found, Has.Count.EqualTo(1), typeof(T).Name);
+            return found[0];
         }
 
         [Test]
