@@ -97,7 +97,8 @@ namespace Touchdown.PackageTests
                 problems.Add(rel + ": sets both includePlatforms and excludePlatforms, which Unity rejects");
             if (rel.StartsWith("Editor/", StringComparison.Ordinal) && (include.Count != 1 || include[0] != "Editor"))
                 problems.Add(rel + ": an Editor assembly needs includePlatforms [\"Editor\"]");
-            if (rel.StartsWith("Tests/", StringComparison.Ordinal))
+            // The package's tests, and a sample's own tests (Samples~/<sample>/Tests/), which Unity compiles once the sample is imported.
+            if (rel.StartsWith("Tests/", StringComparison.Ordinal) || (rel.StartsWith("Samples~/", StringComparison.Ordinal) && rel.Contains("/Tests/")))
                 CheckTestAssembly(rel, d, problems);
         }
 

@@ -47,6 +47,15 @@ namespace Touchdown.PackageTests
             Assert.That(problems, Is.Empty);
         }
 
+        [Test]
+        public void Check_SampleTestAssemblyWithoutDefine_ReportsDefine()
+        {
+            const string asmdef = "{ \"name\": \"Touchdown.Samples.Demo.Tests\", \"rootNamespace\": \"Demo.Tests\", \"references\": [], "
+                + "\"overrideReferences\": true, \"precompiledReferences\": [\"nunit.framework.dll\"], \"autoReferenced\": false, \"defineConstraints\": [] }";
+            List<string> problems = Broken.Problems(t => t.Write("Samples~/Demo/Tests/Touchdown.Samples.Demo.Tests.asmdef", asmdef), AssemblyDefinitionRules.Check);
+            Assert.That(problems, Has.Some.Contains("Samples~/Demo/Tests/Touchdown.Samples.Demo.Tests.asmdef: a test assembly needs defineConstraints"));
+        }
+
         [TestCaseSource(nameof(BrokenAssemblies))]
         public void Check_BrokenAssembly_ReportsProblem(Action<FixtureTree> breakIt, string expected)
         {
