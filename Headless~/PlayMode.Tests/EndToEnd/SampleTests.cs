@@ -100,6 +100,46 @@ namespace Touchdown.Tests.Headless
                 "art is added when the scene plays, not stored in it");
         }
 
+        /// <summary>
+        /// In Edit mode the character's predictor shows its jump preview: the gizmo's path starts at the character and ends with
+        /// the capsule touching the authored ground. Truth from geometry: at the end, the centre of the capsule's lower cap
+        /// (0.55 m below the body's centre: half the 1.6 m height less the 0.25 m radius) is one radius from the ground polyline.
+        /// </summary>
+        [Test]
+        public void Scene_EditMode_GizmoPreviewsTheJumpOntoTheAuthoredGround()
+        {
+            EditorCalls.IsPlaying = false;
+            DemoRun.LoadScene();
+            LandingPredictor predictor = Single<LandingPredictor>();
+            Vector2[] ground = Single<EdgeCollider2D>().points;
+
+            List<DrawCall> path = GizmoDraw.Selected(predictor).FindAll(c => c.Source == DrawSource.Gizmos);
+
+            Assert.That(path.Count, Is.GreaterThan(10), "a path is drawn");
+            Assert.That(((Vector2)path[0].From - (Vector2)predictor.transform.position).magnitude, Is.LessThan(1e-4f), "it starts at the character");
+            int last = 0; // the path is the line strip that starts there (the contact marker follows it)
+            while (last + 1 < path.Count && path[last + 1].From == path[last].To)
+                last++;
+            // The strip runs through the body's centre positions and ends with a spoke from the landing centre to the contact.
+            Vector2 contact = path[last].To, centre = path[last].From;
+            Assert.That(centre.x - path[0].From.x, Is.GreaterThan(1f), "the preview jumps forward");
+            Assert.That(DistanceToPolyline(contact, ground), Is.LessThan(1e-3f), "the contact is on the authored ground");
+            Vector2 lowerCap = centre - new Vector2(0f, 0.55f);
+            Assert.That(DistanceToPolyline(lowerCap, ground), Is.EqualTo(0.25f).Within(0.02f), "the capsule touches the ground there");
+        }
+
+        static float DistanceToPolyline(Vector2 p, Vector2[] points)
+        {
+            float best = float.PositiveInfinity;
+            for (int i = 0; i + 1 < points.Length; i++)
+            {
+                Vector2 a = points[i], ab = points[i + 1] - a;
+                float t = System.Math.Clamp(Vector2.Dot(p - a, ab) / Vector2.Dot(ab, ab), 0f, 1f);
+                best = System.Math.Min(best, (p - (a + ab * t)).magnitude);
+            }
+            return best;
+        }
+
         static T Single<T>() where T : Component
         {
             List<T> found = SceneGraph.Objects.Select(o => o.GetComponent<T>()).Where(c => c != null).ToList();
