@@ -24,12 +24,6 @@ namespace Touchdown.PackageTests
             "0000000000000000e000000000000000", "0000000000000000f000000000000000",
         };
 
-        static readonly HashSet<string> s_MonoBehaviourHeader = new HashSet<string>
-        {
-            "m_ObjectHideFlags", "m_CorrespondingSourceObject", "m_PrefabInstance", "m_PrefabAsset", "m_GameObject", "m_Enabled",
-            "m_EditorHideFlags", "m_Script", "m_Name", "m_EditorClassIdentifier",
-        };
-
         /// <summary>Every problem of the scenes and prefabs under <paramref name="root"/>/Samples~, as "file:line: problem".</summary>
         public static List<string> Check(string root)
         {
@@ -37,7 +31,7 @@ namespace Touchdown.PackageTests
             string samples = Path.Combine(root, "Samples~");
             if (!Directory.Exists(samples))
                 return problems;
-            Dictionary<string, string> guids = Guids(root);
+            Dictionary<string, string> guids = UnityYaml.MetaGuids(root);
             var sources = new Sources(root);
             var files = Directory.EnumerateFiles(samples, "*.*", SearchOption.AllDirectories)
                 .Where(f => f.EndsWith(".unity", StringComparison.Ordinal) || f.EndsWith(".prefab", StringComparison.Ordinal))
@@ -151,7 +145,7 @@ namespace Touchdown.PackageTests
             }
             foreach (KeyValuePair<string, UnityYaml.Node> e in d.Body.Entries)
             {
-                if (s_MonoBehaviourHeader.Contains(e.Key))
+                if (UnityYaml.IsMonoBehaviourHeader(e.Key))
                     continue;
                 if (!Sources.DeclaresField(classText, e.Key))
                     problems.Add(rel + ":" + e.Value.Line + ": " + e.Key + " is not a field of " + type);
@@ -169,25 +163,6 @@ namespace Touchdown.PackageTests
                 else if (e.Value is UnityYaml.Map nested && nested["fileID"] == null)
                     CheckNested(rel, path + "." + e.Key, nested, sources, problems);
             }
-        }
-
-        static Dictionary<string, string> Guids(string root)
-        {
-            var guids = new Dictionary<string, string>(StringComparer.Ordinal);
-            foreach (string meta in Directory.EnumerateFiles(root, "*.meta", SearchOption.AllDirectories))
-            {
-                if (RepoFiles.Relative(root, meta).StartsWith("Headless~/", StringComparison.Ordinal))
-                    continue;
-                foreach (string line in File.ReadLines(meta))
-                {
-                    if (line.StartsWith("guid: ", StringComparison.Ordinal))
-                    {
-                        guids[line.Substring(6).Trim()] = meta.Substring(0, meta.Length - ".meta".Length);
-                        break;
-                    }
-                }
-            }
-            return guids;
         }
 
         // The package's C# (Runtime, Samples~), comments and literals stripped, and each class's text (all its partial files).

@@ -23,13 +23,6 @@ namespace UnityTwin
         // Scene-wide settings (OcclusionCulling, Render, Lightmap, NavMesh), the listener and SceneRoots: nothing to build.
         static readonly HashSet<int> s_Skipped = new HashSet<int> { 29, 104, 157, 196, 81, 1660057539 };
 
-        // Keys every MonoBehaviour document carries that are Unity's, not the script's.
-        static readonly HashSet<string> s_MonoBehaviourHeader = new HashSet<string>
-        {
-            "m_ObjectHideFlags", "m_CorrespondingSourceObject", "m_PrefabInstance", "m_PrefabAsset", "m_GameObject", "m_Enabled",
-            "m_EditorHideFlags", "m_Script", "m_Name", "m_EditorClassIdentifier",
-        };
-
         /// <summary>
         /// Loads <paramref name="scenePath"/>. Script guids are resolved through the <c>.cs.meta</c> files under
         /// <paramref name="packageRoot"/> (the script's file name is its class name, as Unity requires) to the MonoBehaviour types
@@ -40,7 +33,7 @@ namespace UnityTwin
         {
             string source = Path.GetFileName(scenePath);
             List<UnityYaml.Document> documents = UnityYaml.ParseFile(scenePath);
-            var guids = IndexMetas(packageRoot);
+            var guids = UnityYaml.MetaGuids(packageRoot);
             var byId = new Dictionary<long, UnityYaml.Document>();
             foreach (UnityYaml.Document d in documents)
             {
@@ -108,23 +101,6 @@ namespace UnityTwin
                 Guids = guids;
                 Assemblies = assemblies;
             }
-        }
-
-        // guid -> the path of the asset its .meta describes.
-        static Dictionary<string, string> IndexMetas(string root)
-        {
-            var guids = new Dictionary<string, string>(StringComparer.Ordinal);
-            foreach (string meta in Directory.EnumerateFiles(root, "*.meta", SearchOption.AllDirectories))
-            {
-                foreach (string line in File.ReadLines(meta))
-                {
-                    if (!line.StartsWith("guid: ", StringComparison.Ordinal))
-                        continue;
-                    guids[line.Substring(6).Trim()] = meta.Substring(0, meta.Length - ".meta".Length);
-                    break;
-                }
-            }
-            return guids;
         }
 
         static void ReadTransform(Context c, UnityYaml.Document d)
@@ -257,7 +233,7 @@ namespace UnityTwin
             object target = c.Objects[d.FileId];
             foreach (KeyValuePair<string, UnityYaml.Node> e in d.Body.Entries)
             {
-                if (!s_MonoBehaviourHeader.Contains(e.Key))
+                if (!UnityYaml.IsMonoBehaviourHeader(e.Key))
                     SetField(c, d, target, e.Key, e.Value);
             }
         }

@@ -83,6 +83,32 @@ namespace UnityTwin
             public readonly List<Node> Items = new List<Node>();
         }
 
+        static readonly HashSet<string> s_MonoBehaviourHeader = new HashSet<string>
+        {
+            "m_ObjectHideFlags", "m_CorrespondingSourceObject", "m_PrefabInstance", "m_PrefabAsset", "m_GameObject", "m_Enabled",
+            "m_EditorHideFlags", "m_Script", "m_Name", "m_EditorClassIdentifier",
+        };
+
+        /// <summary>True for the keys every MonoBehaviour document carries that are Unity's, not the script's (the rest are its serialized fields).</summary>
+        public static bool IsMonoBehaviourHeader(string key) => s_MonoBehaviourHeader.Contains(key);
+
+        /// <summary>Every guid a <c>.meta</c> file under <paramref name="root"/> holds, to the path of the asset it describes.</summary>
+        public static Dictionary<string, string> MetaGuids(string root)
+        {
+            var guids = new Dictionary<string, string>(StringComparer.Ordinal);
+            foreach (string meta in Directory.EnumerateFiles(root, "*.meta", SearchOption.AllDirectories))
+            {
+                foreach (string line in File.ReadLines(meta))
+                {
+                    if (!line.StartsWith("guid: ", StringComparison.Ordinal))
+                        continue;
+                    guids[line.Substring(6).Trim()] = meta.Substring(0, meta.Length - ".meta".Length);
+                    break;
+                }
+            }
+            return guids;
+        }
+
         /// <summary>Parses the file at <paramref name="path"/>.</summary>
         public static List<Document> ParseFile(string path) => Parse(File.ReadAllText(path), Path.GetFileName(path));
 
