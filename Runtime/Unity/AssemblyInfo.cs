@@ -11,6 +11,3 @@ using System.Runtime.CompilerServices;
 [assembly: InternalsVisibleTo("Touchdown.PlayMode.Tests")]
 [assembly: InternalsVisibleTo("Touchdown.PlayMode.Tests.2022.3")]
 [assembly: InternalsVisibleTo("Touchdown.PlayMode.Render")]
-// Transitional: the Landing Legs sample still calls the velocity shim and the vector conversions; remove this line once the
-// sample carries its own (a sample is user code and should need only the public API).
-[assembly: InternalsVisibleTo("Touchdown.Samples.LandingLegs")]

@@ -149,7 +149,7 @@ namespace Touchdown.PackageTests
                     continue;
                 if (!Sources.DeclaresField(classText, e.Key))
                     problems.Add(rel + ":" + e.Value.Line + ": " + e.Key + " is not a field of " + type);
-                else if (e.Value is UnityYaml.Map nested && nested["fileID"] == null)
+                else if (e.Value is UnityYaml.Map nested && nested["fileID"] == null && !IsUnityValue(nested))
                     CheckNested(rel, type + "." + e.Key, nested, sources, problems);
             }
         }
@@ -160,9 +160,21 @@ namespace Touchdown.PackageTests
             {
                 if (!Sources.DeclaresField(sources.All, e.Key))
                     problems.Add(rel + ":" + e.Value.Line + ": " + path + "." + e.Key + " is not a field declared in the package");
-                else if (e.Value is UnityYaml.Map nested && nested["fileID"] == null)
+                else if (e.Value is UnityYaml.Map nested && nested["fileID"] == null && !IsUnityValue(nested))
                     CheckNested(rel, path + "." + e.Key, nested, sources, problems);
             }
+        }
+
+        // Values of Unity's own serializable types, written as Unity writes them, hold Unity's keys, not the package's fields:
+        // vectors {x, y[, z[, w]]}, colours {r, g, b, a} and a LayerMask {serializedVersion: 2, m_Bits}.
+        static bool IsUnityValue(UnityYaml.Map map)
+        {
+            var keys = new HashSet<string>(StringComparer.Ordinal);
+            foreach (KeyValuePair<string, UnityYaml.Node> e in map.Entries)
+                keys.Add(e.Key);
+            return keys.SetEquals(new[] { "serializedVersion", "m_Bits" })
+                || keys.SetEquals(new[] { "x", "y" }) || keys.SetEquals(new[] { "x", "y", "z" }) || keys.SetEquals(new[] { "x", "y", "z", "w" })
+                || keys.SetEquals(new[] { "r", "g", "b", "a" });
         }
 
         // The package's C# (Runtime, Samples~), comments and literals stripped, and each class's text (all its partial files).
