@@ -45,6 +45,14 @@ namespace Touchdown
 
         public int Casts;
         public int RefinementBudget;
+
+        /// <summary><paramref name="setup"/> over the samples <paramref name="positions"/>.</summary>
+        public static SearchBlock Over(in SearchBlock setup, ReadOnlySpan<Vector2> positions)
+        {
+            SearchBlock block = setup;
+            block.Positions = positions;
+            return block;
+        }
     }
 
     /// <summary>
@@ -127,18 +135,30 @@ namespace Touchdown
             if (!(fraction > k_SkipMargin))
                 return lo;
             float below = fraction - k_SkipMargin;
-            Vector2 a = block.Positions[lo];
-            Vector2 ab = block.Positions[hi] - a;
+            ReadOnlySpan<Vector2> points = block.Positions;
+            if (block.OnCurve)
+            {
+                // Sample j + 1 sits at chord parameter (j + 1 − lo)/n: the first segment whose end is not below the
+                // fraction is the one holding parameter `below`.
+                int n = hi - lo;
+                for (int j = lo; j < hi; j++)
+                {
+                    if (!((float)(j + 1 - lo) / n < below))
+                        return j;
+                }
+                return hi - 1;
+            }
+
+            Vector2 a = points[lo];
+            Vector2 ab = points[hi] - a;
             float lengthSquared = ab.LengthSquared();
-            if (!block.OnCurve && !(lengthSquared > 0f))
+            if (!(lengthSquared > 0f))
                 return lo; // a polyline that returns to its start: every point's closest chord point is the start itself
-            int n = hi - lo;
+            // Parameter of a point p: (p − a)·ab / |ab|²; compared as (p − a)·ab < below·|ab|² to spare a division per sample.
+            float limit = below * lengthSquared;
             for (int j = lo; j < hi; j++)
             {
-                float end = block.OnCurve
-                    ? (float)(j + 1 - lo) / n
-                    : Vector2.Dot(block.Positions[j + 1] - a, ab) / lengthSquared;
-                if (!(end < below))
+                if (!(Vector2.Dot(points[j + 1] - a, ab) < limit))
                     return j;
                 // the start parameter of segment j is the end of segment j − 1 (or 0), already below
             }
@@ -228,20 +248,40 @@ namespace Touchdown
         /// <summary>
         /// Largest distance of samples lo+1..hi−1 from the chord lo→hi. Distance to a segment is convex along each
         /// polyline segment, so the vertices bound the whole polyline.
+        /// <para>
+        /// With a = sample lo, u = chord, q = p − a, L² = |u|², c = q×u and s = q·u, the squared distance from p to the chord
+        /// segment is (c² + o²)/L², where o = max(0, −s, s − L²) is how far (in units of L) the projection falls beyond an
+        /// end: c/L is the distance to the chord's line and o/L the overshoot along it. The largest numerator is divided
+        /// and rooted once, not once per sample (for a chord of length 0, the distance from a).
+        /// </para>
         /// </summary>
         static float MaxDeviation(ReadOnlySpan<Vector2> points, int lo, int hi)
         {
+            // In double: the products below are then exact to far below float noise, and nothing underflows for tiny chords.
             Vector2 a = points[lo];
-            Vector2 ab = points[hi] - a;
-            float lengthSquared = ab.LengthSquared();
-            float worst = 0f;
+            double ux = (double)points[hi].X - a.X, uy = (double)points[hi].Y - a.Y;
+            double lengthSquared = ux * ux + uy * uy;
+            double worst = 0.0;
             for (int i = lo + 1; i < hi; i++)
             {
-                Vector2 ap = points[i] - a;
-                float t = lengthSquared > 0f ? Math.Max(0f, Math.Min(1f, Vector2.Dot(ap, ab) / lengthSquared)) : 0f;
-                worst = Math.Max(worst, (ap - t * ab).Length());
+                double qx = (double)points[i].X - a.X, qy = (double)points[i].Y - a.Y;
+                double c = qx * uy - qy * ux;
+                double s = qx * ux + qy * uy;
+                double o = s < 0.0 ? -s : s > lengthSquared ? s - lengthSquared : 0.0;
+                double squared = c * c + o * o;
+                if (squared > worst)
+                    worst = squared;
             }
-            return worst;
+            if (lengthSquared > 0.0)
+                return (float)Math.Sqrt(worst / lengthSquared);
+
+            for (int i = lo + 1; i < hi; i++) // a chord of length 0: the distance from its point
+            {
+                double squared = (points[i] - a).LengthSquared();
+                if (squared > worst)
+                    worst = squared;
+            }
+            return (float)Math.Sqrt(worst);
         }
     }
 }

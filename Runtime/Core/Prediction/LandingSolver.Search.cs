@@ -23,66 +23,19 @@ namespace Touchdown
             where TCaster : ISegmentCaster
             where THook : struct, IAccelerationHook
         {
-            Span<Vector2> positions = stackalloc Vector2[k_MaxBlock + 1];
-            Span<Vector2> velocities = stackalloc Vector2[k_MaxBlock + 1];
-            var integrator = new FixedStepIntegrator(launch, settings);
-            int steps = settings.EffectiveSteps;
-            var block = new SearchBlock
+            var sampler = new FixedStepSampler<THook>(launch, settings, hook);
+            var setup = new SearchBlock
             {
-                Positions = positions,
                 Step = settings.FixedDeltaTime,
                 Skin = settings.ContactOffset,
                 Tolerance = settings.RefinementTolerance,
                 EngineRule = true,
                 Detection = settings.CollisionDetection,
-                LastStep = steps,
+                LastStep = settings.EffectiveSteps,
             };
-            int done = 0;
-            int size = k_FirstBlock;
-
-            while (done < steps)
-            {
-                int n = Math.Min(size, steps - done);
-                positions[0] = integrator.Position;
-                bool leftWorld = false;
-                for (int j = 1; j <= n; j++)
-                {
-                    integrator.Step(ref hook);
-                    if (!FiniteMath.IsWithin(integrator.Position, PredictionLimits.MaxCoordinate) || !FiniteMath.IsFinite(integrator.Velocity))
-                    {
-                        leftWorld = true;
-                        n = j - 1;
-                        break;
-                    }
-                    positions[j] = integrator.Position;
-                    velocities[j] = integrator.Velocity;
-                }
-
-                if (n > 0)
-                {
-                    block.Positions = positions.Slice(0, n + 1);
-                    block.StartTime = done * (double)settings.FixedDeltaTime;
-                    block.StepBase = done;
-                    if (BlockSearch.FirstHit(ref caster, ref block, 0, n, true, out int segment, out CastHit hit, out float time))
-                    {
-                        // Delay 1: registered at pose segment + 1 by the next step's collide phase (EngineContact).
-                        for (int i = 1; i <= segment + block.Delay; i++)
-                            path.Add(positions[i]);
-                        if (!InsideWorld(hit))
-                            return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
-                        path.Add(hit.Centroid);
-                        return Contact(hit, time, done + segment + 1 + block.Delay, velocities[segment + 1], gravity, settings, block.Casts,
-                            block.TimeOfImpact);
-                    }
-                    for (int i = 1; i <= n; i++)
-                        path.Add(positions[i]);
-                }
-                if (leftWorld)
-                    return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
-                done += n;
-                size = Math.Min(2 * size, k_MaxBlock);
-            }
-            return LandingResult.Without(LandingStatus.NoLanding, block.Casts);
+            LandingResult result = SearchBlocks(ref sampler, setup, k_MaxBlock, gravity, settings, ref caster, ref path);
+            hook = sampler.Hook; // the hook ran in the sampler: hand its state back as if used in place
+            return result;
         }
 
         static LandingResult SearchAnalytic<TCaster>(
@@ -90,53 +43,72 @@ namespace Touchdown
             ref TCaster caster, ref PathWriter path)
             where TCaster : ISegmentCaster
         {
-            Span<Vector2> positions = stackalloc Vector2[k_MaxBlock + 1];
             bool paper = settings.Model == MotionModel.Paper;
             var curve = new AnalyticTrajectory(launch, settings);
-            var block = new SearchBlock
+            var sampler = new CurveSampler(curve, settings.TimeStep);
+            var setup = new SearchBlock
             {
-                Positions = positions,
                 Step = settings.TimeStep,
                 OnCurve = true,
                 Refine = !paper,
                 Curve = curve,
                 Tolerance = settings.RefinementTolerance,
                 RefinementBudget = k_RefinementBudget,
+                LastStep = settings.EffectiveSteps,
             };
-            double dt = settings.TimeStep;
-            int steps = settings.EffectiveSteps;
+            // The paper casts every chord once: blocks of one segment, no conservative spans.
+            return SearchBlocks(ref sampler, setup, paper ? 1 : k_MaxBlock, gravity, settings, ref caster, ref path);
+        }
+
+        /// <summary>
+        /// The block loop of every model: take up to <paramref name="maxBlock"/> samples ahead (starting with
+        /// <see cref="k_FirstBlock"/> and doubling after each clear block), let <see cref="BlockSearch.FirstHit"/> find the
+        /// earliest contact among them, and write the path up to it. Samples past the world's limits end the search.
+        /// <paramref name="setup"/> holds the model's search settings (its samples are ignored).
+        /// </summary>
+        static LandingResult SearchBlocks<TSampler, TCaster>(
+            ref TSampler sampler, in SearchBlock setup, int maxBlock, in ControllerGravity gravity, in PredictionSettings settings,
+            ref TCaster caster, ref PathWriter path)
+            where TSampler : struct, IPathSampler
+            where TCaster : ISegmentCaster
+        {
+            Span<Vector2> positions = stackalloc Vector2[k_MaxBlock + 1];
+            Span<Vector2> velocities = stackalloc Vector2[k_MaxBlock + 1];
+            SearchBlock block = SearchBlock.Over(setup, positions);
+            positions[0] = sampler.Start;
+            int steps = block.LastStep;
             int done = 0;
-            int size = paper ? 1 : k_FirstBlock; // the paper casts every chord once: no conservative spans
+            int size = Math.Min(k_FirstBlock, maxBlock);
 
             while (done < steps)
             {
                 int n = Math.Min(size, steps - done);
-                positions[0] = curve.PositionAt((float)(done * dt));
                 bool leftWorld = false;
                 for (int j = 1; j <= n; j++)
                 {
-                    Vector2 p = curve.PositionAt((float)((done + j) * dt));
-                    if (!FiniteMath.IsWithin(p, PredictionLimits.MaxCoordinate))
+                    if (!sampler.Next(done + j, out positions[j], out velocities[j]))
                     {
                         leftWorld = true;
                         n = j - 1;
                         break;
                     }
-                    positions[j] = p;
                 }
 
                 if (n > 0)
                 {
                     block.Positions = positions.Slice(0, n + 1);
-                    block.StartTime = done * dt;
+                    block.StartTime = done * block.Step;
+                    block.StepBase = done;
                     if (BlockSearch.FirstHit(ref caster, ref block, 0, n, true, out int segment, out CastHit hit, out float time))
                     {
-                        for (int i = 1; i <= segment; i++)
+                        // Delay 1 (fixed-step only): registered at pose segment + 1 by the next step's collide phase (EngineContact).
+                        for (int i = 1; i <= segment + block.Delay; i++)
                             path.Add(positions[i]);
                         if (!InsideWorld(hit))
                             return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
                         path.Add(hit.Centroid);
-                        return Contact(hit, time, done + segment + 1, curve.VelocityAt(time), gravity, settings, block.Casts);
+                        return Contact(hit, time, done + segment + 1 + block.Delay, sampler.ContactVelocity(time, velocities[segment + 1]),
+                            gravity, settings, block.Casts, block.TimeOfImpact);
                     }
                     for (int i = 1; i <= n; i++)
                         path.Add(positions[i]);
@@ -144,7 +116,8 @@ namespace Touchdown
                 if (leftWorld)
                     return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
                 done += n;
-                size = paper ? 1 : Math.Min(2 * size, k_MaxBlock);
+                positions[0] = positions[n]; // the next block starts where this one ended
+                size = Math.Min(2 * size, maxBlock);
             }
             return LandingResult.Without(LandingStatus.NoLanding, block.Casts);
         }

@@ -22,8 +22,7 @@ namespace Touchdown
             hit = default;
             Vector2 start = query.Start;
             float inflation = query.Inflation;
-            if (!FiniteMath.IsWithin(start, ReferenceWorld.MaxCoordinate) || !FiniteMath.IsWithin(query.End, ReferenceWorld.MaxCoordinate) ||
-                !FiniteMath.IsFinite(inflation) || inflation > ReferenceWorld.MaxCoordinate)
+            if (!IsWithin(start) || !IsWithin(query.End) || !(inflation - inflation == 0f) || inflation > ReferenceWorld.MaxCoordinate)
             {
                 return false;
             }
@@ -195,7 +194,7 @@ namespace Touchdown
 
             Vector2 centroid = start + bestT * d;
             Vector2 contact = start + bestPoint;
-            if (!FiniteMath.IsFinite(centroid) || !FiniteMath.IsFinite(contact) || !FiniteMath.IsFinite(bestNormal))
+            if (!IsFinite(centroid) || !IsFinite(contact) || !IsFinite(bestNormal))
             {
                 return false;
             }
@@ -250,6 +249,12 @@ namespace Touchdown
             t1 = Math.Min(t1, tb);
             return t0 <= t1;
         }
+
+        // Once per cast, so inline here rather than through FiniteMath: |x| ≤ limit is false for NaN and ±∞, and x − x is 0
+        // exactly for finite x, NaN otherwise.
+        static bool IsWithin(Vector2 v) => Math.Abs(v.X) <= ReferenceWorld.MaxCoordinate && Math.Abs(v.Y) <= ReferenceWorld.MaxCoordinate;
+
+        static bool IsFinite(Vector2 v) => v.X - v.X == 0f && v.Y - v.Y == 0f;
 
         // 1/component, or 0 for a component too small to divide by (the segment then keeps that coordinate).
         private static float Inverse(float component) => MathF.Abs(component) < 1e-20f ? 0f : 1f / component;

@@ -1,0 +1,40 @@
+using System.Numerics;
+using System.Runtime.CompilerServices;
+
+namespace Touchdown
+{
+    /// <summary>
+    /// Samples the fixed-step model: sample n is the pose after n physics steps of <see cref="FixedStepIntegrator"/>, and
+    /// the body moves on the straight segment between two samples, as Box2D moves it. Holds the hook by value; the solver
+    /// copies it back to the caller's after the search, so a stateful hook sees every step in place.
+    /// </summary>
+    internal struct FixedStepSampler<THook> : IPathSampler where THook : struct, IAccelerationHook
+    {
+        FixedStepIntegrator m_Body;
+
+        /// <summary>The hook asked for extra acceleration at the start of every step.</summary>
+        public THook Hook;
+
+        public FixedStepSampler(in LaunchState launch, in PredictionSettings settings, in THook hook)
+        {
+            m_Body = new FixedStepIntegrator(launch, settings);
+            Hook = hook;
+        }
+
+        public Vector2 Start => m_Body.Position;
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // once per sample, in the search's innermost loop
+        public bool Next(int index, out Vector2 position, out Vector2 velocity)
+        {
+            m_Body.Step(ref Hook);
+            position = m_Body.Position;
+            velocity = m_Body.Velocity;
+            // |x| ≤ limit is false for NaN and ±∞; x − x is 0 exactly for finite x and NaN otherwise.
+            const float limit = PredictionLimits.MaxCoordinate;
+            return System.Math.Abs(position.X) <= limit && System.Math.Abs(position.Y) <= limit
+                && velocity.X - velocity.X == 0f && velocity.Y - velocity.Y == 0f;
+        }
+
+        public Vector2 ContactVelocity(float time, Vector2 sampleVelocity) => sampleVelocity;
+    }
+}
