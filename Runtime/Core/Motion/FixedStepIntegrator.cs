@@ -28,6 +28,9 @@ namespace Touchdown
         public int StepCount;
 
         readonly ControllerGravity m_Gravity;
+        readonly Vector2 m_RiseAcceleration;
+        readonly Vector2 m_FallAcceleration;
+        readonly bool m_HasTerminalSpeed;
         readonly float m_Step;
         readonly float m_DampingFactor;
         readonly float m_MaxSpeed;
@@ -41,6 +44,9 @@ namespace Touchdown
             Velocity = launch.Velocity;
             StepCount = 0;
             m_Gravity = new ControllerGravity(launch, settings);
+            m_RiseAcceleration = m_Gravity.Gravity * m_Gravity.RiseMultiplier; // what AccelerationFor returns, once
+            m_FallAcceleration = m_Gravity.Gravity * m_Gravity.FallMultiplier;
+            m_HasTerminalSpeed = m_Gravity.TerminalSpeed < float.PositiveInfinity; // +∞ never clamps
             m_Step = settings.FixedDeltaTime;
             m_DampingFactor = 1f / (1f + settings.FixedDeltaTime * launch.LinearDamping); // Box2D multiplies by this reciprocal
             m_MaxSpeed = settings.MaxTranslationSpeed;
@@ -57,13 +63,18 @@ namespace Touchdown
         /// <param name="hook">Asked for extra acceleration at the start of the step.</param>
         public void Step<THook>(ref THook hook) where THook : struct, IAccelerationHook
         {
+            // The same float operations as ControllerGravity.AccelerationFor / ClampToTerminal and Vector2.LengthSquared,
+            // spelled out in scalars: once per simulated step, on the search's critical path.
             float h = m_Step;
-            Vector2 acceleration = m_Gravity.AccelerationFor(Velocity) + hook.GetAcceleration(Time, Position, Velocity);
+            Vector2 down = m_Gravity.Down;
+            bool rising = Velocity.X * down.X + Velocity.Y * down.Y < 0f;
+            Vector2 acceleration = (rising ? m_RiseAcceleration : m_FallAcceleration) + hook.GetAcceleration(Time, Position, Velocity);
             Vector2 v = (Velocity + h * acceleration) * m_DampingFactor;
-            v = m_Gravity.ClampToTerminal(v);
+            if (m_HasTerminalSpeed)
+                v = m_Gravity.ClampToTerminal(v);
 
             // Box2D clamps the translation of the step, h·|v| ≤ h·vmax, by scaling the velocity itself.
-            float speedSquared = v.LengthSquared();
+            float speedSquared = v.X * v.X + v.Y * v.Y;
             if (speedSquared > m_MaxSpeed * m_MaxSpeed)
                 v *= m_MaxSpeed / (float)System.Math.Sqrt(speedSquared);
 

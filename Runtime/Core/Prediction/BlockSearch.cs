@@ -23,6 +23,9 @@ namespace Touchdown
         public bool Refine;
 
         public AnalyticTrajectory Curve;
+
+        /// <summary>Polyline (fixed-step) blocks: the largest |x_{k+1} − 2·x_k + x_{k−1}| over the block's samples (<see cref="BlockSearch.LargestBend"/>).</summary>
+        public double Bend;
         public float Tolerance;
 
         /// <summary>Fixed-step model: a segment's exact hit becomes a contact only by the engine's rules (<see cref="EngineContact"/>).</summary>
@@ -58,9 +61,9 @@ namespace Touchdown
     /// <summary>
     /// Finds the earliest exact contact along a block of path segments while casting as little as possible.
     /// <para>
-    /// A chord from sample lo to sample hi is cast <i>conservatively</i>, inflated by the largest distance of the true path
-    /// between them from the chord (measured from the samples for the fixed-step polyline; the bound |a|·T²/8 for a curve
-    /// with acceleration at most |a| over time T). Everything the path can touch lies inside that inflated sweep, so a miss
+    /// A chord from sample lo to sample hi is cast <i>conservatively</i>, inflated by a bound on the largest distance of the
+    /// true path between them from the chord (for the fixed-step polyline, from the samples' second differences; for a curve
+    /// with acceleration at most |a| over time T, |a|·T²/8). Everything the path can touch lies inside that inflated sweep, so a miss
     /// clears all segments at once; a hit splits the span in halves, earlier half first, down to single segments that are
     /// cast exactly. Results are identical to casting every segment; the cost is one cast for a clear span and about
     /// one per halving to locate a contact.
@@ -98,7 +101,7 @@ namespace Touchdown
             {
                 float inflation = block.Skin + Widen(block.OnCurve
                     ? CurveBound(block.Curve.MaxAcceleration, (hi - lo) * block.Step)
-                    : MaxDeviation(block.Positions, lo, hi));
+                    : PolylineBound(block.Bend, hi - lo));
                 block.Casts++;
                 if (!caster.Cast(new SweepQuery(block.Positions[lo], block.Positions[hi], inflation, true,
                     (float)(block.StartTime + lo * block.Step), (float)(block.StartTime + hi * block.Step)), out CastHit reach))
@@ -246,42 +249,47 @@ namespace Touchdown
         static float Widen(float inflation) => inflation * (1f + k_InflationMargin) + k_InflationFloor;
 
         /// <summary>
-        /// Largest distance of samples lo+1..hi−1 from the chord lo→hi. Distance to a segment is convex along each
-        /// polyline segment, so the vertices bound the whole polyline.
+        /// A bound on the largest second difference |x_{k+1} − 2·x_k + x_{k−1}| over the interior samples (world units), taken
+        /// from the float samples themselves, so it describes the polyline the exact casts sweep, rounding included. For the
+        /// engine's recurrence it is h·|v_{k+1} − v_k|: h²·|g| under plain gravity, less with damping or a speed cap.
         /// <para>
-        /// With a = sample lo, u = chord, q = p − a, L² = |u|², c = q×u and s = q·u, the squared distance from p to the chord
-        /// segment is (c² + o²)/L², where o = max(0, −s, s − L²) is how far (in units of L) the projection falls beyond an
-        /// end: c/L is the distance to the chord's line and o/L the overshoot along it. The largest numerator is divided
-        /// and rooted once, not once per sample (for a chord of length 0, the distance from a).
+        /// In float: with D = x_{k+1} − x_k and D' = x_k − x_{k−1} each rounded, and d = D − D' rounded, every rounding is at
+        /// most u = 2⁻²⁴ of its result per component, so the exact second difference lies within u·(1 + u)·(|d|₁ + |D|₁ + |D'|₁)
+        /// of d (1-norms bound the 2-norm). The slack below, 2⁻²², covers that and the rounding of the bound's own sums;
+        /// |d| is widened by 2⁻²⁰ for its square root.
         /// </para>
         /// </summary>
-        static float MaxDeviation(ReadOnlySpan<Vector2> points, int lo, int hi)
+        internal static double LargestBend(ReadOnlySpan<Vector2> points)
         {
-            // In double: the products below are then exact to far below float noise, and nothing underflows for tiny chords.
-            Vector2 a = points[lo];
-            double ux = (double)points[hi].X - a.X, uy = (double)points[hi].Y - a.Y;
-            double lengthSquared = ux * ux + uy * uy;
-            double worst = 0.0;
-            for (int i = lo + 1; i < hi; i++)
+            const float slack = 1f / (1 << 22);
+            const float rootSlack = 1f + 1f / (1 << 20);
+            if (points.Length < 3)
+                return 0.0;
+            // max_k (|d_k| + slack·s_k) ≤ max_k |d_k| + slack·max_k s_k: one square root per block, not per sample.
+            float worstSquared = 0f, worstSize = 0f;
+            Vector2 before = points[1] - points[0];
+            for (int k = 1; k + 1 < points.Length; k++)
             {
-                double qx = (double)points[i].X - a.X, qy = (double)points[i].Y - a.Y;
-                double c = qx * uy - qy * ux;
-                double s = qx * ux + qy * uy;
-                double o = s < 0.0 ? -s : s > lengthSquared ? s - lengthSquared : 0.0;
-                double squared = c * c + o * o;
-                if (squared > worst)
-                    worst = squared;
+                Vector2 after = points[k + 1] - points[k];
+                Vector2 d = after - before;
+                float squared = d.X * d.X + d.Y * d.Y;
+                float size = Math.Abs(d.X) + Math.Abs(d.Y) + Math.Abs(after.X) + Math.Abs(after.Y) + Math.Abs(before.X) + Math.Abs(before.Y);
+                worstSquared = squared > worstSquared ? squared : worstSquared;
+                worstSize = size > worstSize ? size : worstSize;
+                before = after;
             }
-            if (lengthSquared > 0.0)
-                return (float)Math.Sqrt(worst / lengthSquared);
-
-            for (int i = lo + 1; i < hi; i++) // a chord of length 0: the distance from its point
-            {
-                double squared = (points[i] - a).LengthSquared();
-                if (squared > worst)
-                    worst = squared;
-            }
-            return (float)Math.Sqrt(worst);
+            return (float)Math.Sqrt(worstSquared) * rootSlack + slack * worstSize;
         }
+
+        /// <summary>
+        /// A bound on the distance of a polyline of n segments from its chord, given that no second difference of its
+        /// vertices exceeds <paramref name="bend"/> (M). The deviation e_k = x_k − (x_0 + (k/n)·(x_n − x_0)) of vertex k from
+        /// the chord point at parameter k/n vanishes at both ends and has the same second differences as x, so
+        /// e_k = −Σ_j G(k, j)·Δ²x_j with the discrete Green's function G ≥ 0, Σ_j G(k, j) = k·(n − k)/2; hence
+        /// |e_k| ≤ M·k·(n − k)/2 ≤ M·⌊n²/4⌋/2 (the discrete form of |a|·T²/8). The chord point lies on the chord, and distance
+        /// to the chord is convex along each polyline segment, so the vertices bound the whole polyline. Exact for a parabola
+        /// (plain gravity): M·⌊n²/4⌋/2 is then its farthest vertex.
+        /// </summary>
+        static float PolylineBound(double bend, int n) => (float)(bend * (n * n / 4) * 0.5);
     }
 }

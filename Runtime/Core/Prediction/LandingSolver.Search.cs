@@ -10,9 +10,15 @@ namespace Touchdown
 
         /// <summary>
         /// Segments in the first block. One, because a body that jumps off the ground starts within reach of it, so a
-        /// conservative cast from there always hits; blocks double after each clear block.
+        /// conservative cast from there always hits; blocks grow by <see cref="k_Growth"/> after each clear block.
         /// </summary>
         internal const int k_FirstBlock = 1;
+
+        /// <summary>
+        /// Growth of the block after a clear one: 1, 4, 16, 32 segments reach full blocks in three casts (doubling takes
+        /// five), while a false alarm in the fourfold larger block still costs only the halvings after its hit's fraction.
+        /// </summary>
+        internal const int k_Growth = 4;
 
         /// <summary>Casts allowed for refining hit segments in one prediction, beyond one cast per segment.</summary>
         internal const int k_RefinementBudget = PredictionLimits.MaxRefinementCasts;
@@ -62,7 +68,7 @@ namespace Touchdown
 
         /// <summary>
         /// The block loop of every model: take up to <paramref name="maxBlock"/> samples ahead (starting with
-        /// <see cref="k_FirstBlock"/> and doubling after each clear block), let <see cref="BlockSearch.FirstHit"/> find the
+        /// <see cref="k_FirstBlock"/> and growing by <see cref="k_Growth"/> after each clear block), let <see cref="BlockSearch.FirstHit"/> find the
         /// earliest contact among them, and write the path up to it. Samples past the world's limits end the search.
         /// <paramref name="setup"/> holds the model's search settings (its samples are ignored).
         /// </summary>
@@ -97,6 +103,8 @@ namespace Touchdown
                 if (n > 0)
                 {
                     block.Positions = positions.Slice(0, n + 1);
+                    if (!block.OnCurve)
+                        block.Bend = BlockSearch.LargestBend(block.Positions);
                     block.StartTime = done * block.Step;
                     block.StepBase = done;
                     if (BlockSearch.FirstHit(ref caster, ref block, 0, n, true, out int segment, out CastHit hit, out float time))
@@ -117,7 +125,7 @@ namespace Touchdown
                     return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
                 done += n;
                 positions[0] = positions[n]; // the next block starts where this one ended
-                size = Math.Min(2 * size, maxBlock);
+                size = Math.Min(k_Growth * size, maxBlock);
             }
             return LandingResult.Without(LandingStatus.NoLanding, block.Casts);
         }
