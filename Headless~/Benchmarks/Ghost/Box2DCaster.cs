@@ -27,6 +27,8 @@ namespace Touchdown.Benchmarks
         const float k_Tolerance = 0.0025f; // b2ShapeCast's tolerance, 0.5·b2_linearSlop
         readonly Box2DLevel m_Level;
         readonly IntPtr[] m_Found;
+        readonly int[] m_Candidates;
+        readonly float[] m_Entries;
         readonly Native.RayHit[] m_Rays;
         readonly Native.Proxy m_Probe;
         readonly Vector2 m_HalfExtent;
@@ -39,6 +41,8 @@ namespace Touchdown.Benchmarks
         {
             m_Level = level ?? throw new ArgumentNullException(nameof(level));
             m_Found = new IntPtr[level.FixtureCount + 16];
+            m_Candidates = new int[level.FixtureCount + 16];
+            m_Entries = new float[level.FixtureCount + 16];
             m_Rays = new Native.RayHit[4];
             Vector2 half = 0.5f * probe.Size;
             Span<Vector2> points = stackalloc Vector2[4];
@@ -110,14 +114,31 @@ namespace Touchdown.Benchmarks
             int bestIndex = -1;
             Vector2 bestNormal = default, bestPoint = default;
             bool bestInside = false;
+            // Like Box2D's own tree casts (b2DynamicTree::RayCast clips its segment to the best fraction so far): the
+            // fixtures whose box (grown by the probe's reach) the sweep enters, visited in order of entry, stopping once the
+            // next entry lies beyond the best contact, which no fixture entered later can beat.
+            int candidates = 0;
             for (int k = 0; k < found; k++)
             {
                 int i = m_Level.IndexOf(m_Found[k]);
-                if (i < 0)
-                    continue;
-                Vector2 min = m_Level.Min(i) - reach, max = m_Level.Max(i) + reach;
-                if (!SegmentMeetsBox(min, max, start, d))
+                if (i < 0 || !SegmentMeetsBox(m_Level.Min(i) - reach, m_Level.Max(i) + reach, start, d, out float entry))
                     continue; // the broad phase's fat box was met, the fixture's own (grown by the probe's reach) is not
+                int at = candidates++;
+                for (; at > 0 && m_Entries[at - 1] > entry; at--)
+                {
+                    m_Entries[at] = m_Entries[at - 1];
+                    m_Candidates[at] = m_Candidates[at - 1];
+                }
+                m_Entries[at] = entry;
+                m_Candidates[at] = i;
+            }
+
+            for (int k = 0; k < candidates; k++)
+            {
+                if (m_Entries[k] > best || (query.Conservative && bestIndex >= 0 && m_Entries[k] >= best))
+                    break; // entered after the best contact (conservative: no earlier than it, only the fraction matters)
+                int i = m_Candidates[k];
+                Vector2 min = m_Level.Min(i) - reach, max = m_Level.Max(i) + reach;
                 // b2ShapeCast first: a hit at λ > 0 proves the start clear (its first separating plane lay beyond σ); λ = 0 means
                 // touching at the start. Only when it reports nothing and the probe starts within the fixture's reach is
                 // b2Distance asked whether it starts within σ (b2ShapeCast reports no initial overlap).
@@ -238,11 +259,14 @@ namespace Touchdown.Benchmarks
             return true;
         }
 
-        // Slab test: does start + t·d, t in [0, 1], meet the box? A component too small to divide by keeps its coordinate.
-        static bool SegmentMeetsBox(Vector2 min, Vector2 max, Vector2 start, Vector2 d)
+        // Slab test: does start + t·d, t in [0, 1], meet the box, and at which t does it enter? A component too small to
+        // divide by keeps its coordinate.
+        static bool SegmentMeetsBox(Vector2 min, Vector2 max, Vector2 start, Vector2 d, out float entry)
         {
             float t0 = 0f, t1 = 1f;
-            return Slab(min.X, max.X, start.X, d.X, ref t0, ref t1) && Slab(min.Y, max.Y, start.Y, d.Y, ref t0, ref t1);
+            bool meets = Slab(min.X, max.X, start.X, d.X, ref t0, ref t1) && Slab(min.Y, max.Y, start.Y, d.Y, ref t0, ref t1);
+            entry = t0;
+            return meets;
         }
 
         static bool Slab(float min, float max, float p, float u, ref float t0, ref float t1)

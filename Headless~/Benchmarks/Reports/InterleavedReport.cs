@@ -22,6 +22,7 @@ namespace Touchdown.Benchmarks
         /// <param name="writer">Destination.</param>
         public static void Write(TextWriter writer)
         {
+            WarmUp();
             var table = new MarkdownTable("Launch set", "Launches", "FixedStep µs", "Ghost µs", "Analytic µs", "FixedStep / Ghost");
             foreach (CaseKind kind in Enum.GetValues<CaseKind>())
                 AddRow(table, Workloads.ForCase(kind, kind == CaseKind.Batch ? Workloads.BatchAgents : Workloads.CaseLaunches), Repeats);
@@ -35,6 +36,34 @@ namespace Touchdown.Benchmarks
             writer.WriteLine($"Mean over the launches of each contender's fastest of {Repeats} rounds ({Repeats / 4} for the dense sets), reference caster.");
             writer.WriteLine();
             table.Write(writer);
+        }
+
+        /// <summary>Seconds every contender predicts the first launch sets before anything is timed.</summary>
+        public const double WarmUpSeconds = 1.5;
+
+        /// <summary>
+        /// Runs every contender over the case sets for <see cref="WarmUpSeconds"/>, so the runtime's tiered compilation has
+        /// promoted the prediction code to fully optimised code before the first timed round (a single warm-up round left
+        /// the first rows partly timing unoptimised code).
+        /// </summary>
+        static void WarmUp()
+        {
+            var settings = new PredictionSettings[s_Contenders.Length];
+            for (int c = 0; c < s_Contenders.Length; c++)
+                settings[c] = Contenders.Settings(s_Contenders[c]);
+            CaseKind[] kinds = Enum.GetValues<CaseKind>();
+            var works = new Workload[kinds.Length];
+            for (int k = 0; k < kinds.Length; k++)
+                works[k] = Workloads.ForCase(kinds[k], Workloads.CaseLaunches);
+            var clock = Stopwatch.StartNew();
+            while (clock.Elapsed.TotalSeconds < WarmUpSeconds)
+            {
+                foreach (Workload work in works)
+                {
+                    for (int c = 0; c < s_Contenders.Length; c++)
+                        Contenders.PredictAll(s_Contenders[c], settings[c], work);
+                }
+            }
         }
 
         static void AddRow(MarkdownTable table, Workload work, int repeats)

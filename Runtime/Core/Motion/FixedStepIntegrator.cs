@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace Touchdown
 {
@@ -61,6 +62,7 @@ namespace Touchdown
         /// <summary>Advances one fixed step.</summary>
         /// <typeparam name="THook">The extra-acceleration hook (a struct; never boxed).</typeparam>
         /// <param name="hook">Asked for extra acceleration at the start of the step.</param>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // the innermost loop of every fixed-step search
         public void Step<THook>(ref THook hook) where THook : struct, IAccelerationHook
         {
             // The same float operations as ControllerGravity.AccelerationFor / ClampToTerminal and Vector2.LengthSquared,
