@@ -20,7 +20,7 @@ namespace Touchdown
         /// </summary>
         internal static bool Entry(Vector2 a, Vector2 b, float radius, Vector2 d, float maxT, out float t)
         {
-            radius += 1e-6f + 2e-6f * (MathF.Abs(a.X) + MathF.Abs(a.Y) + MathF.Abs(b.X) + MathF.Abs(b.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + radius);
+            radius += 1e-6f + 2e-6f * (Math.Abs(a.X) + Math.Abs(a.Y) + Math.Abs(b.X) + Math.Abs(b.Y) + Math.Abs(d.X) + Math.Abs(d.Y) + radius);
             Vector2 e = b - a;
             float ee = Vector2.Dot(e, e);
             float u = ee > 0f ? Math.Clamp(-Vector2.Dot(a, e) / ee, 0f, 1f) : 0f;
@@ -39,16 +39,14 @@ namespace Touchdown
                 CircleEntry(b, r2, d, dd, ref t);
                 // Sides: the origin lies w = −a·n from the line (n the unit normal); it enters the side facing it at
                 // (t·d − a)·n = sign(w)·radius, if that point projects onto the segment.
-                var n = new Vector2(-e.Y, e.X) / MathF.Sqrt(ee);
+                var n = new Vector2(-e.Y, e.X) / (float)Math.Sqrt(ee);
                 float w = -Vector2.Dot(a, n), dn = Vector2.Dot(d, n);
-                if (MathF.Abs(w) > radius && dn != 0f)
+                if (Math.Abs(w) > radius && dn != 0f)
                 {
                     float ts = ((w > 0f ? radius : -radius) - w) / dn;
                     float along = Vector2.Dot(ts * d - a, e);
                     if (ts >= 0f && along >= 0f && along <= ee)
-                    {
-                        t = MathF.Min(t, ts);
-                    }
+                        t = Math.Min(t, ts);
                 }
             }
 
@@ -75,15 +73,13 @@ namespace Touchdown
 
         // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r² > 0 (outside), discriminant a·r² − (d × v)²; the entry
         // root written c / (h + √disc) stays accurate when the ray grazes.
-        private static void CircleEntry(Vector2 v, float r2, Vector2 d, float dd, ref float t)
+        static void CircleEntry(Vector2 v, float r2, Vector2 d, float dd, ref float t)
         {
             float h = Vector2.Dot(d, v);
             float cross = d.X * v.Y - d.Y * v.X;
             float disc = dd * r2 - cross * cross;
             if (h > 0f && disc >= 0f)
-            {
-                t = MathF.Min(t, (Vector2.Dot(v, v) - r2) / (h + MathF.Sqrt(disc)));
-            }
+                t = Math.Min(t, (Vector2.Dot(v, v) - r2) / (h + (float)Math.Sqrt(disc)));
         }
     }
 }

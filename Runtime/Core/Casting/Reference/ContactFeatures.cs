@@ -22,8 +22,8 @@ namespace Touchdown
             Support(probe, probeCount, centre, -normal, tangent, out Vector2 bLoPoint, out Vector2 bHiPoint);
             float aLo = Vector2.Dot(aLoPoint, tangent), aHi = Vector2.Dot(aHiPoint, tangent);
             float bLo = Vector2.Dot(bLoPoint, tangent), bHi = Vector2.Dot(bHiPoint, tangent);
-            float lo = MathF.Max(aLo, bLo);
-            float hi = MathF.Min(aHi, bHi);
+            float lo = Math.Max(aLo, bLo);
+            float hi = Math.Min(aHi, bHi);
             float along = lo <= hi ? 0.5f * (lo + hi) : (aHi < bLo ? aHi : aLo);
             float w = aHi > aLo ? Math.Clamp((along - aLo) / (aHi - aLo), 0f, 1f) : 0f;
             return aLoPoint + w * (aHiPoint - aLoPoint) + targetRadius * normal;
@@ -31,17 +31,17 @@ namespace Touchdown
 
         // The supporting feature of offset + points in direction n: the vertices within 1e-3 rad (times the shape's extent) of
         // the farthest, returned as the two with the smallest and largest coordinate along tangent.
-        private static void Support(
+        static void Support(
             ReadOnlySpan<Vector2> points, int count, Vector2 offset, Vector2 n, Vector2 tangent, out Vector2 lo, out Vector2 hi)
         {
             float top = float.NegativeInfinity, extent = 0f;
             for (int i = 0; i < count; i++)
             {
-                top = MathF.Max(top, Vector2.Dot(offset + points[i], n));
-                extent = MathF.Max(extent, Vector2.Distance(points[i], points[0]));
+                top = Math.Max(top, Vector2.Dot(offset + points[i], n));
+                extent = Math.Max(extent, Vector2.Distance(points[i], points[0]));
             }
 
-            float eps = 1e-3f * extent + 1e-6f * (1f + MathF.Abs(top));
+            float eps = 1e-3f * extent + 1e-6f * (1f + Math.Abs(top));
             float uLo = float.PositiveInfinity, uHi = float.NegativeInfinity;
             lo = hi = offset + points[0];
             for (int i = 0; i < count; i++)

@@ -10,7 +10,7 @@ namespace Touchdown
     internal static class ConvexDistance
     {
         // A polygon whose doubled area is below this fraction of its longest edge squared is treated as the segment it nearly is.
-        private const float k_ThinRatio = 1e-6f;
+        const float k_ThinRatio = 1e-6f;
 
         /// <summary>
         /// Returns the distance from the origin to polygon <paramref name="m"/> (0 when inside or on it) and, in
@@ -38,9 +38,7 @@ namespace Touchdown
         internal static bool IsProper(ReadOnlySpan<Vector2> m, int count)
         {
             if (count < 3)
-            {
                 return false;
-            }
 
             float area2 = 0f;
             float longest2 = 0f;
@@ -49,13 +47,13 @@ namespace Touchdown
                 Vector2 v = m[i] - m[0];
                 Vector2 w = m[i + 1 == count ? 0 : i + 1] - m[0];
                 area2 += v.X * w.Y - v.Y * w.X;
-                longest2 = MathF.Max(longest2, Vector2.DistanceSquared(v, w));
+                longest2 = Math.Max(longest2, Vector2.DistanceSquared(v, w));
             }
 
             return area2 > k_ThinRatio * longest2;
         }
 
-        private static float FromPolygon(ReadOnlySpan<Vector2> m, int count, out Vector2 normal)
+        static float FromPolygon(ReadOnlySpan<Vector2> m, int count, out Vector2 normal)
         {
             // Inside when the origin is behind every edge (signed distance s = −v·n < 0); then the least negative s is the exit.
             bool inside = true;
@@ -69,16 +67,12 @@ namespace Touchdown
                 Vector2 e = m[i + 1 == count ? 0 : i + 1] - v;
                 float len2 = Vector2.Dot(e, e);
                 if (!(len2 > 0f))
-                {
                     continue;
-                }
 
-                var n = new Vector2(e.Y, -e.X) / MathF.Sqrt(len2);
+                var n = new Vector2(e.Y, -e.X) / (float)Math.Sqrt(len2);
                 float s = -Vector2.Dot(v, n);
                 if (s >= 0f)
-                {
                     inside = false;
-                }
 
                 if (s > bestS)
                 {
@@ -92,7 +86,7 @@ namespace Touchdown
                 if (d2 < bestD2)
                 {
                     bestD2 = d2;
-                    float len = MathF.Sqrt(d2);
+                    float len = (float)Math.Sqrt(d2);
                     normal = (u > 0f && u < 1f) || !(len > Tiny(q)) ? n : -q / len;
                 }
             }
@@ -103,10 +97,10 @@ namespace Touchdown
                 return 0f;
             }
 
-            return MathF.Sqrt(bestD2);
+            return (float)Math.Sqrt(bestD2);
         }
 
-        private static float FromSegment(ReadOnlySpan<Vector2> m, int count, Vector2 motion, out Vector2 normal)
+        static float FromSegment(ReadOnlySpan<Vector2> m, int count, Vector2 motion, out Vector2 normal)
         {
             // A zero-area polygon is the segment between its two farthest vertices.
             Vector2 p = m[0];
@@ -121,25 +115,21 @@ namespace Touchdown
                 return len0;
             }
 
-            var side = new Vector2(e.Y, -e.X) / MathF.Sqrt(len2);
+            var side = new Vector2(e.Y, -e.X) / (float)Math.Sqrt(len2);
             float s = -Vector2.Dot(p, side);
             float u = Math.Clamp(-Vector2.Dot(p, e) / len2, 0f, 1f);
             Vector2 closest = p + u * e;
             float len = closest.Length();
             float tiny = Tiny(closest) + Tiny(e);
             if (u > 0f && u < 1f)
-            {
-                normal = MathF.Abs(s) > tiny ? (s > 0f ? side : -side) : AgainstMotion(motion, side);
-            }
+                normal = Math.Abs(s) > tiny ? (s > 0f ? side : -side) : AgainstMotion(motion, side);
             else
-            {
                 normal = len > tiny ? -closest / len : AgainstMotion(motion, side);
-            }
 
             return len;
         }
 
-        private static Vector2 Farthest(ReadOnlySpan<Vector2> m, int count, Vector2 from)
+        static Vector2 Farthest(ReadOnlySpan<Vector2> m, int count, Vector2 from)
         {
             Vector2 best = m[0];
             float bestD2 = -1f;
@@ -157,16 +147,16 @@ namespace Touchdown
         }
 
         // ±axis, whichever faces against the motion (axis itself when there is no motion).
-        private static Vector2 AgainstMotion(Vector2 motion, Vector2 axis) => Vector2.Dot(axis, motion) <= 0f ? axis : -axis;
+        static Vector2 AgainstMotion(Vector2 motion, Vector2 axis) => Vector2.Dot(axis, motion) <= 0f ? axis : -axis;
 
         // Any direction will do when the centres coincide: against the motion, or up when there is none.
-        private static Vector2 Opposing(Vector2 motion)
+        static Vector2 Opposing(Vector2 motion)
         {
             float len = motion.Length();
             return len > 0f ? -motion / len : new Vector2(0f, 1f);
         }
 
         // Below this length a direction is float noise at the scale of v (world units).
-        private static float Tiny(Vector2 v) => 1e-6f * (1f + MathF.Abs(v.X) + MathF.Abs(v.Y));
+        static float Tiny(Vector2 v) => 1e-6f * (1f + Math.Abs(v.X) + Math.Abs(v.Y));
     }
 }

@@ -22,51 +22,41 @@ namespace Touchdown
         internal const int k_MaxDifferenceVertices = k_MaxTargetVertices + k_MaxProbeVertices;
 
         /// <summary>
-        /// Sweeps the probe along <paramref name="translation"/> (all coordinates relative to the sweep start) and applies the
-        /// exact-mode rules unless <paramref name="conservative"/>. Returns false when this target gives no qualifying contact
-        /// at or before <paramref name="maxFraction"/>. <paramref name="point"/> is relative to the sweep start too.
-        /// <paramref name="mayTouchAtStart"/> false (the caller's box test proved the probe starts clear) skips the distance test.
+        /// Sweeps <paramref name="probe"/> along the input's translation against <paramref name="target"/> (all coordinates
+        /// relative to the sweep start) and applies the exact-mode rules unless the input is conservative. Returns false when
+        /// this target gives no qualifying contact at or before the input's maximum fraction.
         /// </summary>
-        internal static bool Sweep(
-            ReadOnlySpan<Vector2> target, int targetCount, float targetRadius,
-            ReadOnlySpan<Vector2> probe, int probeCount, float probeRadius,
-            Vector2 translation, float maxFraction, bool conservative, bool oneSided, Vector2 front, bool mayTouchAtStart,
-            Span<Vector2> scratch, out float fraction, out Vector2 normal, out Vector2 point, out bool startedInside)
+        internal static bool Sweep(in RoundedConvex target, in RoundedConvex probe, in ConvexSweepInput input, Span<Vector2> scratch,
+            out ConvexSweepOutput output)
         {
-            int count = MinkowskiSum(target, targetCount, probe, probeCount, scratch);
-            float radius = targetRadius + probeRadius;
+            output = default;
+            int count = MinkowskiSum(target.Points, target.Count, probe.Points, probe.Count, scratch);
+            float radius = target.Radius + probe.Radius;
             bool proper = ConvexDistance.IsProper(scratch, count);
-            normal = default;
-            if (mayTouchAtStart && ConvexDistance.FromOrigin(scratch, count, proper, translation, out normal) <= radius)
+            Vector2 translation = input.Translation;
+            bool exact = !input.Conservative;
+            Vector2 normal = default;
+            float fraction;
+            if (input.MayTouchAtStart && ConvexDistance.FromOrigin(scratch, count, proper, translation, out normal) <= radius)
             {
                 // Started touching: kept when the motion goes into the surface (or there is no motion), from its front side.
                 // Within float noise a tangential slide counts as leaving and a sub-noise sweep as no motion.
                 float noise = 1e-6f * (1f + translation.Length());
                 bool into = Vector2.Dot(normal, translation) < -noise || Vector2.Dot(translation, translation) <= noise * noise;
-                if (!conservative && (!into || (oneSided && !(Vector2.Dot(normal, front) > 0f))))
-                {
-                    fraction = 0f;
-                    point = default;
-                    startedInside = false;
+                if (exact && (!into || (input.OneSided && !(Vector2.Dot(normal, input.Front) > 0f))))
                     return false;
-                }
-
                 fraction = 0f;
-                startedInside = true;
+                output.StartedInside = true;
             }
-            else if (!RoundedPolygonRay.Cast(scratch, count, proper, radius, translation, maxFraction, !conservative, out fraction, out normal) ||
-                     (!conservative && oneSided && !(Vector2.Dot(normal, front) > 0f)))
+            else if (!RoundedPolygonRay.Cast(scratch, count, proper, radius, translation, input.MaxFraction, exact, out fraction, out normal) ||
+                     (exact && input.OneSided && !(Vector2.Dot(normal, input.Front) > 0f)))
             {
-                point = default;
-                startedInside = false;
                 return false;
             }
-            else
-            {
-                startedInside = false;
-            }
 
-            point = ContactFeatures.Point(target, targetCount, targetRadius, probe, probeCount, fraction * translation, normal);
+            output.Fraction = fraction;
+            output.Normal = normal;
+            output.Point = ContactFeatures.Point(target.Points, target.Count, target.Radius, probe.Points, probe.Count, fraction * translation, normal);
             return true;
         }
 
@@ -83,9 +73,7 @@ namespace Touchdown
                 ReadOnlySpan<Vector2> many = m == 1 ? a : b;
                 int manyCount = m == 1 ? n : m;
                 for (int i = 0; i < manyCount; i++)
-                {
                     result[i] = many[i] + offset;
-                }
 
                 return manyCount;
             }
@@ -121,9 +109,7 @@ namespace Touchdown
             for (int i = 1; i < count; i++)
             {
                 if (v[i].Y < v[best].Y || (v[i].Y == v[best].Y && v[i].X < v[best].X))
-                {
                     best = i;
-                }
             }
 
             return best;
@@ -136,9 +122,7 @@ namespace Touchdown
         internal static float PseudoAngle(Vector2 e)
         {
             if (e.Y >= 0f)
-            {
                 return e.X >= 0f ? e.Y / (e.X + e.Y) : 1f - e.X / (e.Y - e.X);
-            }
 
             return e.X < 0f ? 2f - e.Y / (-e.X - e.Y) : 3f + e.X / (e.X - e.Y);
         }

@@ -27,9 +27,7 @@ namespace Touchdown
         internal void Reserve(int primitiveCount)
         {
             if (Order.Length >= primitiveCount)
-            {
                 return;
-            }
 
             int capacity = Math.Max(primitiveCount, 2 * Order.Length);
             Order = new int[capacity];
@@ -44,18 +42,14 @@ namespace Touchdown
         {
             int count = store.Count;
             for (int i = 0; i < count; i++)
-            {
                 Order[i] = i;
-            }
 
             Nodes = 1;
             if (count > 0)
-            {
                 BuildNode(store, 0, 0, count);
-            }
         }
 
-        private void BuildNode(PrimitiveStore store, int node, int lo, int hi)
+        void BuildNode(PrimitiveStore store, int node, int lo, int hi)
         {
             Vector2 min = new Vector2(float.PositiveInfinity), max = new Vector2(float.NegativeInfinity);
             Vector2 cmin = min, cmax = max;
@@ -93,7 +87,7 @@ namespace Touchdown
         // no larger, everything right no smaller. Many equal keys still split evenly. The pivot is the median of three keys at
         // pseudo-random positions (a fixed-seed xorshift, so builds are deterministic): a median of the first, middle and last
         // keys is quadratic on ordered input with one outlier, e.g. a long edge chain followed by another shape.
-        private void Select(PrimitiveStore store, int l, int r, int k, int axis)
+        void Select(PrimitiveStore store, int l, int r, int k, int axis)
         {
             uint state = 2463534242u ^ (uint)(l * 7919 + r);
             while (r > l)
@@ -102,19 +96,15 @@ namespace Touchdown
                 float a = Key(store, Order[l + (int)(Next(ref state) % span)], axis);
                 float b = Key(store, Order[l + (int)(Next(ref state) % span)], axis);
                 float c = Key(store, Order[l + (int)(Next(ref state) % span)], axis);
-                float pivot = MathF.Max(MathF.Min(a, b), MathF.Min(MathF.Max(a, b), c));
+                float pivot = Math.Max(Math.Min(a, b), Math.Min(Math.Max(a, b), c));
                 int i = l, j = r;
                 while (i <= j)
                 {
                     while (Key(store, Order[i], axis) < pivot)
-                    {
                         i++;
-                    }
 
                     while (Key(store, Order[j], axis) > pivot)
-                    {
                         j--;
-                    }
 
                     if (i <= j)
                     {
@@ -127,21 +117,15 @@ namespace Touchdown
                 }
 
                 if (k <= j)
-                {
                     r = j;
-                }
                 else if (k >= i)
-                {
                     l = i;
-                }
                 else
-                {
                     return;
-                }
             }
         }
 
-        private static uint Next(ref uint state)
+        static uint Next(ref uint state)
         {
             state ^= state << 13;
             state ^= state >> 17;
@@ -149,7 +133,7 @@ namespace Touchdown
             return state;
         }
 
-        private static float Key(PrimitiveStore store, int p, int axis) =>
+        static float Key(PrimitiveStore store, int p, int axis) =>
             axis == 0 ? store.Min[p].X + store.Max[p].X : store.Min[p].Y + store.Max[p].Y;
     }
 }

@@ -29,9 +29,7 @@ namespace Touchdown
         {
             int first = PointCount;
             if (PointCount + points.Length > Points.Length)
-            {
                 Array.Resize(ref Points, Math.Max(PointCount + points.Length, 2 * Points.Length));
-            }
 
             points.CopyTo(new Span<Vector2>(Points, PointCount, points.Length));
             PointCount += points.Length;
@@ -64,7 +62,7 @@ namespace Touchdown
             }
 
             // Pad by the radius and a little more than float rounding, so box tests in the index never cull a true contact.
-            float pad = radius + 1e-5f + 1e-6f * MathF.Max(MathF.Max(MathF.Abs(min.X), MathF.Abs(min.Y)), MathF.Max(MathF.Abs(max.X), MathF.Abs(max.Y)));
+            float pad = radius + 1e-5f + 1e-6f * Math.Max(Math.Max(Math.Abs(min.X), Math.Abs(min.Y)), Math.Max(Math.Abs(max.X), Math.Abs(max.Y)));
             First[Count] = first;
             VertexCount[Count] = vertexCount;
             Radius[Count] = radius;
@@ -78,9 +76,7 @@ namespace Touchdown
             Vector2 centre = 0.5f * (min + max);
             float farthest = 0f;
             for (int i = 0; i < vertexCount; i++)
-            {
-                farthest = MathF.Max(farthest, Vector2.Distance(Points[first + i], centre));
-            }
+                farthest = Math.Max(farthest, Vector2.Distance(Points[first + i], centre));
 
             BoundCenter[Count] = centre;
             BoundRadius[Count] = farthest + pad;

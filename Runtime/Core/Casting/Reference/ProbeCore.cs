@@ -15,7 +15,7 @@ namespace Touchdown
         internal readonly float Radius;
         internal readonly Vector2 HalfExtent;
 
-        private ProbeCore(int count, Vector2 v0, Vector2 v1, Vector2 v2, Vector2 v3, float radius, Vector2 halfExtent)
+        ProbeCore(int count, Vector2 v0, Vector2 v1, Vector2 v2, Vector2 v3, float radius, Vector2 halfExtent)
         {
             Count = count;
             V0 = v0;
@@ -38,9 +38,7 @@ namespace Touchdown
                     float r = shape.Radius;
                     float a = half.Y - r; // half-length of the capsule's inner segment
                     if (!(a > 0f))
-                    {
                         return Single(r);
-                    }
 
                     return new ProbeCore(2, new Vector2(0f, -a), new Vector2(0f, a), default, default, r, new Vector2(r, half.Y));
                 }
@@ -53,14 +51,10 @@ namespace Touchdown
                     }
 
                     if (half.Y > 0f)
-                    {
                         return new ProbeCore(2, new Vector2(0f, -half.Y), new Vector2(0f, half.Y), default, default, 0f, half);
-                    }
 
                     if (half.X > 0f)
-                    {
                         return new ProbeCore(2, new Vector2(-half.X, 0f), new Vector2(half.X, 0f), default, default, 0f, half);
-                    }
 
                     return Single(0f);
                 default:
@@ -78,7 +72,7 @@ namespace Touchdown
             return Count;
         }
 
-        private static ProbeCore Single(float radius) =>
+        static ProbeCore Single(float radius) =>
             new ProbeCore(1, Vector2.Zero, default, default, default, radius, new Vector2(radius, radius));
     }
 }

@@ -12,8 +12,8 @@ namespace Touchdown
     /// </summary>
     public struct ReferenceCaster : ISegmentCaster
     {
-        private readonly ReferenceWorld m_World;
-        private readonly ProbeCore m_Core;
+        readonly ReferenceWorld m_World;
+        readonly ProbeCore m_Core;
 
         /// <summary>Creates a caster that sweeps <paramref name="probe"/> through <paramref name="world"/>.</summary>
         /// <param name="world">The geometry; shapes added later are seen by later casts.</param>

@@ -12,30 +12,30 @@ namespace Touchdown
     {
         // Primitives whose bounding circle is below this fraction of the probe's reach get the circle test of MayReach
         // before the narrow phase (dense terrain: centimetre segments under a metre-sized probe); larger ones gain nothing.
-        private const float k_SmallPrimitive = 0.5f;
+        const float k_SmallPrimitive = 0.5f;
 
         // Below this fraction of the reach, a conservative sweep takes the bounding disc's entry as the primitive's contact.
-        private const float k_TinyPrimitive = 0.05f;
+        const float k_TinyPrimitive = 0.05f;
 
+        /// <summary>
+        /// Sweeps <paramref name="probe"/> along <paramref name="query"/> through <paramref name="world"/> by the rules of
+        /// <see cref="SweepQuery"/>; false for non-finite or out-of-range input, an empty world, or no qualifying contact.
+        /// </summary>
         internal static bool Cast(ReferenceWorld world, in ProbeCore probe, in SweepQuery query, out CastHit hit)
         {
             hit = default;
             Vector2 start = query.Start;
             float inflation = query.Inflation;
             if (!IsWithin(start) || !IsWithin(query.End) || !(inflation - inflation == 0f) || inflation > ReferenceWorld.MaxCoordinate)
-            {
                 return false;
-            }
 
             PrimitiveStore store = world.Store;
             world.EnsureIndex();
             if (store.Count == 0)
-            {
                 return false;
-            }
 
             PrimitiveBvh index = world.Index;
-            inflation = MathF.Max(inflation, 0f);
+            inflation = Math.Max(inflation, 0f);
             Vector2 d = query.End - start;
             float probeRadius = probe.Radius + inflation;
             Vector2 reach = probe.HalfExtent + new Vector2(inflation, inflation);
@@ -49,7 +49,7 @@ namespace Touchdown
 
             // The slab tests divide by the sweep's components once per cast, not once per box.
             var inv = new Vector2(Inverse(d.X), Inverse(d.Y));
-            float reachMax = MathF.Max(reach.X, reach.Y);
+            float reachMax = Math.Max(reach.X, reach.Y);
             bool conservative = query.Conservative;
             float bestT = 1f;
             int bestPrimitive = -1;
@@ -69,9 +69,7 @@ namespace Touchdown
                 // A node entered after the best hit holds nothing earlier. A conservative sweep wants only the earliest fraction,
                 // not which surface holds it, so it also drops nodes entered exactly at it, and stops at a hit at 0.
                 if (stackEntry[top] > bestT || (conservative && bestPrimitive >= 0 && stackEntry[top] >= bestT))
-                {
                     continue;
-                }
 
                 int first = index.NodeFirst[node];
                 int count = index.NodeCount[node];
@@ -136,16 +134,12 @@ namespace Touchdown
                     if (n == 2)
                     {
                         if (!ClipSegment(store.Points[firstPoint], store.Points[firstPoint + 1], start, d, reach, target))
-                        {
                             continue; // the segment itself passes outside the swept box
-                        }
                     }
                     else
                     {
                         for (int i = 0; i < n; i++)
-                        {
                             target[i] = store.Points[firstPoint + i] - start;
-                        }
                     }
 
                     if (conservative && coreCount == 1 && (n == 2 ? store.Radius[p] == 0f : n == 1))
@@ -168,36 +162,30 @@ namespace Touchdown
                     bool oneSided = store.OneSided[p];
                     Vector2 front = oneSided ? new Vector2(target[0].Y - target[1].Y, target[1].X - target[0].X) : default;
                     bool mayTouchAtStart = start.X >= lo.X && start.X <= hi.X && start.Y >= lo.Y && start.Y <= hi.Y;
-                    if (ConvexSweep.Sweep(
-                            target, n, store.Radius[p], core, coreCount, probeRadius, d, bestT, conservative, oneSided, front,
-                            mayTouchAtStart, scratch, out float t, out Vector2 normal, out Vector2 point, out bool inside) &&
-                        (bestPrimitive < 0 || t < bestT || (t == bestT && p < bestPrimitive)))
+                    var input = new ConvexSweepInput(d, bestT, conservative, oneSided, front, mayTouchAtStart);
+                    if (ConvexSweep.Sweep(new RoundedConvex(target, n, store.Radius[p]), new RoundedConvex(core, coreCount, probeRadius), input,
+                            scratch, out ConvexSweepOutput sweep) &&
+                        (bestPrimitive < 0 || sweep.Fraction < bestT || (sweep.Fraction == bestT && p < bestPrimitive)))
                     {
-                        bestT = t;
+                        bestT = sweep.Fraction;
                         bestPrimitive = p;
-                        bestNormal = normal;
-                        bestPoint = point;
-                        bestInside = inside;
+                        bestNormal = sweep.Normal;
+                        bestPoint = sweep.Point;
+                        bestInside = sweep.StartedInside;
                     }
                 }
 
                 if (conservative && bestPrimitive >= 0 && bestT <= 0f)
-                {
                     break; // nothing can be reached before the start
-                }
             }
 
             if (bestPrimitive < 0)
-            {
                 return false;
-            }
 
             Vector2 centroid = start + bestT * d;
             Vector2 contact = start + bestPoint;
             if (!IsFinite(centroid) || !IsFinite(contact) || !IsFinite(bestNormal))
-            {
                 return false;
-            }
 
             hit = new CastHit(contact, bestNormal, centroid, bestT, store.SurfaceId[bestPrimitive], bestInside);
             return true;
@@ -211,7 +199,7 @@ namespace Touchdown
         /// so no contact with the artificial ends can occur and nothing reachable is removed (conservative sweeps stay supersets).
         /// </summary>
         /// <returns>False when the segment misses the box.</returns>
-        private static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
+        static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
         {
             double margin = 0.01 + 0.01 * Math.Max(reach.X, reach.Y);
             double minX = Math.Min(0.0, d.X) - reach.X - margin, maxX = Math.Max(0.0, d.X) + reach.X + margin;
@@ -220,9 +208,7 @@ namespace Touchdown
             double ux = (double)b.X - a.X, uy = (double)b.Y - a.Y;
             double t0 = 0.0, t1 = 1.0;
             if (!ClipAxis(ax, ux, minX, maxX, ref t0, ref t1) || !ClipAxis(ay, uy, minY, maxY, ref t0, ref t1))
-            {
                 return false;
-            }
 
             target[0] = new Vector2((float)(ax + t0 * ux), (float)(ay + t0 * uy));
             target[1] = new Vector2((float)(ax + t1 * ux), (float)(ay + t1 * uy));
@@ -233,9 +219,7 @@ namespace Touchdown
         static bool ClipAxis(double p, double u, double min, double max, ref double t0, ref double t1)
         {
             if (u == 0.0)
-            {
                 return p >= min && p <= max;
-            }
 
             double ta = (min - p) / u, tb = (max - p) / u;
             if (ta > tb)
@@ -257,43 +241,39 @@ namespace Touchdown
         static bool IsFinite(Vector2 v) => v.X - v.X == 0f && v.Y - v.Y == 0f;
 
         // 1/component, or 0 for a component too small to divide by (the segment then keeps that coordinate).
-        private static float Inverse(float component) => MathF.Abs(component) < 1e-20f ? 0f : 1f / component;
+        static float Inverse(float component) => Math.Abs(component) < 1e-20f ? 0f : 1f / component;
 
         /// <summary>
         /// Slab test of the segment start + t·d, t in [0, maxT], against the box, with inv = 1/d per component computed once per
         /// cast (0 for a component too small to divide by, which is treated as zero: the segment never leaves that slab's
         /// coordinate): true when they meet, with the entry t.
         /// </summary>
-        private static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
+        static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
         {
             float t0 = 0f, t1 = maxT;
             entry = 0f;
             if (inv.X == 0f)
             {
                 if (start.X < min.X || start.X > max.X)
-                {
                     return false;
-                }
             }
             else
             {
                 float ta = (min.X - start.X) * inv.X, tb = (max.X - start.X) * inv.X;
-                t0 = MathF.Max(t0, MathF.Min(ta, tb));
-                t1 = MathF.Min(t1, MathF.Max(ta, tb));
+                t0 = Math.Max(t0, Math.Min(ta, tb));
+                t1 = Math.Min(t1, Math.Max(ta, tb));
             }
 
             if (inv.Y == 0f)
             {
                 if (start.Y < min.Y || start.Y > max.Y)
-                {
                     return false;
-                }
             }
             else
             {
                 float ta = (min.Y - start.Y) * inv.Y, tb = (max.Y - start.Y) * inv.Y;
-                t0 = MathF.Max(t0, MathF.Min(ta, tb));
-                t1 = MathF.Min(t1, MathF.Max(ta, tb));
+                t0 = Math.Max(t0, Math.Min(ta, tb));
+                t1 = Math.Min(t1, Math.Max(ta, tb));
             }
 
             entry = t0;

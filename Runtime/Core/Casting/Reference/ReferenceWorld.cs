@@ -14,18 +14,18 @@ namespace Touchdown
         /// <summary>Largest coordinate or size magnitude accepted (world units); casts beyond it return false.</summary>
         public const float MaxCoordinate = 1e9f;
 
-        private readonly PrimitiveStore m_Store = new PrimitiveStore();
-        private readonly PrimitiveBvh m_Index = new PrimitiveBvh();
-        private readonly object m_BuildLock = new object();
-        private volatile bool m_IndexStale;
-        private ReferenceShapeKind[] m_Kind = new ReferenceShapeKind[8];
-        private int[] m_FirstPoint = new int[8];
-        private int[] m_PointCount = new int[8];
-        private float[] m_Radius = new float[8];
-        private bool[] m_TwoSided = new bool[8];
-        private int m_SegmentCount;
-        private Vector2 m_BoundsMin = new Vector2(float.PositiveInfinity);
-        private Vector2 m_BoundsMax = new Vector2(float.NegativeInfinity);
+        readonly PrimitiveStore m_Store = new PrimitiveStore();
+        readonly PrimitiveBvh m_Index = new PrimitiveBvh();
+        readonly object m_BuildLock = new object();
+        volatile bool m_IndexStale;
+        ReferenceShapeKind[] m_Kind = new ReferenceShapeKind[8];
+        int[] m_FirstPoint = new int[8];
+        int[] m_PointCount = new int[8];
+        float[] m_Radius = new float[8];
+        bool[] m_TwoSided = new bool[8];
+        int m_SegmentCount;
+        Vector2 m_BoundsMin = new Vector2(float.PositiveInfinity);
+        Vector2 m_BoundsMax = new Vector2(float.NegativeInfinity);
 
         /// <summary>Creates an empty world.</summary>
         public ReferenceWorld()
@@ -55,15 +55,11 @@ namespace Touchdown
             Require(points.Length >= 2 ? null : $"An edge chain needs at least 2 points, got {points.Length}.", nameof(points));
             Require(ShapeValidation.CheckPoints(points, "Edge chain"), nameof(points));
             for (int i = 0; i + 1 < points.Length; i++)
-            {
                 Require(points[i] == points[i + 1] ? $"Edge chain points {i} and {i + 1} coincide (a zero-length segment)." : null, nameof(points));
-            }
 
             int id = BeginShape(ReferenceShapeKind.EdgeChain, points, 0f, twoSided, out int first);
             for (int i = 0; i + 1 < points.Length; i++)
-            {
                 m_Store.Add(first + i, 2, 0f, id, !twoSided);
-            }
 
             m_SegmentCount += points.Length - 1;
             return EndShape(id);
@@ -123,9 +119,7 @@ namespace Touchdown
             Require(ShapeValidation.CheckConvex(points, out bool clockwise), nameof(points));
             Span<Vector2> ccw = stackalloc Vector2[points.Length];
             for (int i = 0; i < points.Length; i++)
-            {
                 ccw[i] = clockwise ? points[points.Length - 1 - i] : points[i];
-            }
 
             int id = BeginShape(ReferenceShapeKind.Polygon, ccw, 0f, true, out int first);
             m_Store.Add(first, points.Length, 0f, id, false);
@@ -177,9 +171,7 @@ namespace Touchdown
         internal void EnsureIndex()
         {
             if (!m_IndexStale)
-            {
                 return;
-            }
 
             lock (m_BuildLock)
             {
@@ -191,9 +183,9 @@ namespace Touchdown
             }
         }
 
-        private bool IsValid(int surfaceId) => surfaceId >= 1 && surfaceId <= ShapeCount;
+        bool IsValid(int surfaceId) => surfaceId >= 1 && surfaceId <= ShapeCount;
 
-        private int BeginShape(ReferenceShapeKind kind, ReadOnlySpan<Vector2> points, float radius, bool twoSided, out int first)
+        int BeginShape(ReferenceShapeKind kind, ReadOnlySpan<Vector2> points, float radius, bool twoSided, out int first)
         {
             if (ShapeCount == m_Kind.Length)
             {
@@ -222,19 +214,17 @@ namespace Touchdown
             return ShapeCount;
         }
 
-        private int EndShape(int id)
+        int EndShape(int id)
         {
             m_Index.Reserve(m_Store.Count);
             m_IndexStale = true;
             return id;
         }
 
-        private static void Require(string problem, string parameter)
+        static void Require(string problem, string parameter)
         {
             if (problem != null)
-            {
                 throw new ArgumentException(problem, parameter);
-            }
         }
     }
 }

@@ -38,9 +38,7 @@ namespace Touchdown
                     double ex = (double)w.X - v.X, ey = (double)w.Y - v.Y;
                     double len = Math.Sqrt(ex * ex + ey * ey);
                     if (!(len > 0.0))
-                    {
                         continue;
-                    }
 
                     // Face pushed out by radius along its outward normal n: the ray reaches it at t = s / (−d·n).
                     double nx = ey / len, ny = -ex / len;
@@ -50,17 +48,13 @@ namespace Touchdown
                     double k = Math.Max(0.0, Math.Min(1.0, -(v.X * ex + v.Y * ey) / (len * len)));
                     float tol = Noise(new Vector2((float)(v.X + k * ex), (float)(v.Y + k * ey)), dLength);
                     if (!(dn < 0.0) || s < -tol || (strict && -dn <= tol))
-                    {
                         continue;
-                    }
 
                     // An origin within noise behind the face (the caller found it just clear) touches it at once.
                     double tt = Math.Max(s, 0.0) / -dn;
                     double along = ((tt * dx - v.X) * ex + (tt * dy - v.Y) * ey) / len; // world units from v toward the far end
                     if (tt > t || along < -tol || along > len + tol)
-                    {
                         continue;
-                    }
 
                     var n = new Vector2((float)nx, (float)ny);
                     if (strict && proper && radius == 0f && (along <= tol || along >= len - tol) &&
@@ -89,17 +83,13 @@ namespace Touchdown
                     float cross = d.X * v.Y - d.Y * v.X;
                     float disc = a * radius * radius - cross * cross;
                     if (!(h > 0f) || disc < 0f)
-                    {
                         continue;
-                    }
 
                     // Depth of the ray's line inside this circle: R − (distance from the centre to the line).
-                    if (strict && radius - MathF.Abs(cross) / dLength <= Noise(v, dLength))
-                    {
+                    if (strict && radius - Math.Abs(cross) / dLength <= Noise(v, dLength))
                         continue;
-                    }
 
-                    float tt = MathF.Max(c, 0f) / (h + MathF.Sqrt(disc)); // c ≤ 0 only within noise of the circle: touching now
+                    float tt = Math.Max(c, 0f) / (h + (float)Math.Sqrt(disc)); // c ≤ 0 only within noise of the circle: touching now
                     if (tt <= t && InVertexArc(m, count, i, tt * d - v, Noise(v, dLength)))
                     {
                         Vector2 offset = tt * d - v;
@@ -116,12 +106,10 @@ namespace Touchdown
 
         // True when the circle point v + offset lies on the rounded boundary's arc at vertex i, not under a neighbouring
         // face (those are hit as faces, with their exact normal); tol widens the arc so faces and arcs overlap, leaving no gap.
-        private static bool InVertexArc(ReadOnlySpan<Vector2> m, int count, int i, Vector2 offset, float tol)
+        static bool InVertexArc(ReadOnlySpan<Vector2> m, int count, int i, Vector2 offset, float tol)
         {
             if (count < 2)
-            {
                 return true;
-            }
 
             Vector2 v = m[i];
             Vector2 before = v - m[i == 0 ? count - 1 : i - 1];
@@ -130,7 +118,7 @@ namespace Touchdown
         }
 
         // Outward unit normal of the edge before (atStart) or after edge i, skipping zero-length edges.
-        private static Vector2 NeighbourNormal(ReadOnlySpan<Vector2> m, int count, int i, bool atStart)
+        static Vector2 NeighbourNormal(ReadOnlySpan<Vector2> m, int count, int i, bool atStart)
         {
             for (int step = 1; step < count; step++)
             {
@@ -138,15 +126,13 @@ namespace Touchdown
                 Vector2 e = m[j + 1 == count ? 0 : j + 1] - m[j];
                 float len = e.Length();
                 if (len > 0f)
-                {
                     return new Vector2(e.Y / len, -e.X / len);
-                }
             }
 
             return default;
         }
 
         // Float noise (world units) of quantities built from v and a sweep of length dLength: a few ulps, with margin.
-        private static float Noise(Vector2 v, float dLength) => 1e-6f * (1f + dLength + MathF.Abs(v.X) + MathF.Abs(v.Y));
+        static float Noise(Vector2 v, float dLength) => 1e-6f * (1f + dLength + Math.Abs(v.X) + Math.Abs(v.Y));
     }
 }

@@ -12,9 +12,7 @@ namespace Touchdown
             for (int i = 0; i < points.Length; i++)
             {
                 if (!FiniteMath.IsWithin(points[i], ReferenceWorld.MaxCoordinate))
-                {
                     return $"{what} point {i} ({points[i].X}, {points[i].Y}) is not finite or lies beyond ±{ReferenceWorld.MaxCoordinate} world units.";
-                }
             }
 
             return null;
@@ -35,17 +33,13 @@ namespace Touchdown
                 area2 += (double)a.X * b.Y - (double)a.Y * b.X;
                 double len = Vector2.Distance(p[i], p[(i + 1) % n]);
                 if (!(len > 0.0))
-                {
                     return $"Polygon vertices {i} and {(i + 1) % n} coincide.";
-                }
 
                 longest = Math.Max(longest, len);
             }
 
             if (!(Math.Abs(area2) > 1e-6 * longest * longest))
-            {
                 return "Polygon is degenerate: its vertices are (nearly) collinear, so it has no area.";
-            }
 
             clockwise = area2 < 0.0;
             double sign = clockwise ? -1.0 : 1.0, turning = 0.0;
@@ -56,9 +50,7 @@ namespace Touchdown
                 double dot = (double)e1.X * e2.X + (double)e1.Y * e2.Y;
                 double tolerance = 1e-6 * e1.Length() * e2.Length();
                 if (cross < -tolerance || (cross <= tolerance && dot < 0.0))
-                {
                     return $"Polygon is not convex at vertex {i}.";
-                }
 
                 turning += Math.Atan2(cross, dot);
             }
