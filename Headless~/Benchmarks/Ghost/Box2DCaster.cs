@@ -25,6 +25,7 @@ namespace Touchdown.Benchmarks
     {
         const float k_Sigma = 0.01f; // b2_polygonRadius: the smallest target distance b2ShapeCast uses
         const float k_Tolerance = 0.0025f; // b2ShapeCast's tolerance, 0.5·b2_linearSlop
+        const int k_AdvanceIterations = 32; // conservative advancement to σ: a flat face takes one step, a corner a few
         readonly Box2DLevel m_Level;
         readonly IntPtr[] m_Found;
         readonly int[] m_Candidates;
@@ -161,39 +162,32 @@ namespace Touchdown.Benchmarks
                     continue;
                 }
 
-                Vector2 onSurface, normal;
-                if (cast)
+                // λ = 0 (b2ShapeCast converged at the start, within its tolerance of σ) or no result: whether the probe
+                // starts within σ is measured with b2Distance, since b2ShapeCast's "touching" reaches 2.5 mm past σ.
+                bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
+                if (!cast && !nearStart)
+                    continue;
+                Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
+                if (gap.Distance > sigma + 2f * k_Tolerance)
+                    continue; // clear at the start, and b2ShapeCast found no contact
+                Vector2 onSurface = new Vector2(gap.Ax, gap.Ay);
+                Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
+                Vector2 normal = gap.Distance > 1e-6f ? away / gap.Distance
+                    : cast ? new Vector2(output.Nx, output.Ny) : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
+                if (gap.Distance > sigma)
                 {
-                    // λ = 0: b2ShapeCast converged at the start, within its tolerance of σ: touching now.
-                    normal = new Vector2(output.Nx, output.Ny);
-                    onSurface = new Vector2(output.Px, output.Py) - k_Sigma * normal;
-                }
-                else
-                {
-                    bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
-                    if (!nearStart)
-                        continue;
-                    Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
-                    if (gap.Distance > sigma + 2f * k_Tolerance)
-                        continue; // clear at the start, and b2ShapeCast found no contact
-                    onSurface = new Vector2(gap.Ax, gap.Ay);
-                    Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
-                    normal = gap.Distance > 1e-6f ? away / gap.Distance : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
-                    if (gap.Distance > sigma)
+                    // Within b2ShapeCast's tolerance of σ at the start, where it refuses to cast ("initial overlap") or
+                    // reports λ = 0: the contact, if any, is found by advancing along the normal (below).
+                    float t = Advance(i, probeCore, start, d, 0f, sigma, ref normal, ref onSurface);
+                    if (t <= 1f && (t < best || (t == best && i < bestIndex)))
                     {
-                        // Within b2ShapeCast's tolerance of σ at the start, where it refuses to cast ("initial overlap"): the
-                        // contact is found by advancing along the normal (below).
-                        float t = Advance(i, probeCore, start, d, 0f, sigma, ref normal, ref onSurface);
-                        if (t <= 1f && (t < best || (t == best && i < bestIndex)))
-                        {
-                            best = t;
-                            bestIndex = i;
-                            bestNormal = normal;
-                            bestPoint = onSurface;
-                            bestInside = false;
-                        }
-                        continue;
+                        best = t;
+                        bestIndex = i;
+                        bestNormal = normal;
+                        bestPoint = onSurface;
+                        bestInside = false;
                     }
+                    continue;
                 }
 
                 bool into = Vector2.Dot(normal, d) < -noise || d.LengthSquared() <= noise * noise;
@@ -218,12 +212,13 @@ namespace Touchdown.Benchmarks
         /// <paramref name="i"/> and the probe are σ apart: b2ShapeCast stops anywhere within 0.5·linearSlop of σ and refuses
         /// to start that close. Each step moves t by (gap − σ) / v_n, v_n the approach speed along the current normal; the gap
         /// to a convex shape is convex along the sweep, so the steps never pass the contact, and a flat face is reached in one.
-        /// Returns +∞ when the probe turns away first or the contact lies beyond the sweep's end.
+        /// Returns +∞ when the probe turns away first, the contact lies beyond the sweep's end, or the gap never comes within
+        /// 1e-5 of σ (a graze within b2ShapeCast's tolerance that does not touch).
         /// </summary>
         float Advance(int i, in Native.Proxy probeCore, Vector2 start, Vector2 d, float t, float sigma, ref Vector2 normal, ref Vector2 point)
         {
             Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
-            for (int iteration = 0; iteration < 8; iteration++)
+            for (int iteration = 0; iteration < k_AdvanceIterations; iteration++)
             {
                 Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, B2Geometry.Transform(start + t * d));
                 var onSurface = new Vector2(gap.Ax, gap.Ay);
@@ -242,7 +237,9 @@ namespace Touchdown.Benchmarks
                 if (t > 1f)
                     return float.PositiveInfinity;
             }
-            return t;
+            // Not within 1e-5 of σ after every step: a graze that b2ShapeCast's tolerance (2.5 mm) took for a contact, where
+            // the gap creeps towards σ past a corner without reaching it. No contact.
+            return float.PositiveInfinity;
         }
 
         bool Ray(Vector2 from, Vector2 to, out CastHit hit)
