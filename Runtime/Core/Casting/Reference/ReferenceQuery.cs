@@ -54,6 +54,10 @@ namespace Touchdown
             float bestT = 1f;
             int bestPrimitive = -1;
             Vector2 bestNormal = default, bestPoint = default;
+            // A closed-form conservative best (bounding disc or capsule entry) keeps the segment its features come from; they
+            // are computed once, for the final best, not for every improvement.
+            bool bestFromBound = false;
+            Vector2 boundA = default, boundB = default;
             bool bestInside = false;
             int top = 0;
             if (SlabEntry(index.NodeMin[0] - reach, index.NodeMax[0] + reach, start, inv, bestT, out float rootEntry))
@@ -123,7 +127,9 @@ namespace Touchdown
                             // the primitive's own, so the narrow phase is skipped.
                             bestT = discT;
                             bestPrimitive = p;
-                            CapsuleBound.Features(centre, centre, discT, d, out bestPoint, out bestNormal);
+                            bestFromBound = true;
+                            boundA = centre;
+                            boundB = centre;
                             bestInside = discT <= 0f;
                             continue;
                         }
@@ -152,7 +158,9 @@ namespace Touchdown
                         {
                             bestT = entryT;
                             bestPrimitive = p;
-                            CapsuleBound.Features(target[0], b, entryT, d, out bestPoint, out bestNormal);
+                            bestFromBound = true;
+                            boundA = target[0];
+                            boundB = b;
                             bestInside = entryT <= 0f;
                         }
 
@@ -171,6 +179,7 @@ namespace Touchdown
                         bestPrimitive = p;
                         bestNormal = sweep.Normal;
                         bestPoint = sweep.Point;
+                        bestFromBound = false;
                         bestInside = sweep.StartedInside;
                     }
                 }
@@ -183,6 +192,8 @@ namespace Touchdown
                 return false;
 
             Vector2 centroid = start + bestT * d;
+            if (bestFromBound)
+                CapsuleBound.Features(boundA, boundB, bestT, d, out bestPoint, out bestNormal);
             Vector2 contact = start + bestPoint;
             if (!IsFinite(centroid) || !IsFinite(contact) || !IsFinite(bestNormal))
                 return false;
