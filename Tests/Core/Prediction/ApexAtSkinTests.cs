@@ -5,14 +5,15 @@ using NUnit.Framework;
 namespace Touchdown.Tests
 {
     /// <summary>
-    /// The block search's rounding margins (BlockSearch: the widening of conservative inflations and the chord parameter kept
-    /// back before skipping a proven-clear prefix) against the flights that sit exactly on their edge: an arc whose apex
-    /// sample reaches a ceiling at exactly the contact skin. The segment into the apex touches at its very end and the next
-    /// one leaves, so the block's conservative chord touches the ceiling at exactly its inflation, at the apex's chord
-    /// parameter: float rounding alone decides whether a bound without margin still covers the apex. Ground truth is the
-    /// plain loop that casts every physics step itself (PerStepLoop) over the test's own double-precision caster.
+    /// Flights on the edge of the block search's bounds: an arc whose apex sample reaches a ceiling at exactly the contact
+    /// skin. The segment into the apex touches at its very end and the next one leaves, so whether the engine registers
+    /// the ceiling is decided by rounding, and a block's conservative chord touches it within rounding of its inflation.
+    /// The block search must still give the step the plain loop gives that casts every physics step itself (PerStepLoop),
+    /// over the test's own double-precision caster. (Deleting BlockSearch's inflation and skip margins, and the rounding
+    /// slack of its polyline bound, does not make this fail: the bound from the float samples' second differences already
+    /// exceeds the true deviation by more than the rounding these margins guard against.)
     /// </summary>
-    public class RoundingMarginTests
+    public class ApexAtSkinTests
     {
         const int k_Flights = 3000;
         const int k_Seed = 20261218;
