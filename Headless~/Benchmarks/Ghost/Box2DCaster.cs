@@ -25,8 +25,11 @@ namespace Touchdown.Benchmarks
     {
         const float k_Sigma = 0.01f; // b2_polygonRadius: the smallest target distance b2ShapeCast uses
         const float k_Tolerance = 0.0025f; // b2ShapeCast's tolerance, 0.5·b2_linearSlop
+        const int k_AdvanceIterations = 32; // conservative advancement to σ: a flat face takes one step, a corner a few
         readonly Box2DLevel m_Level;
         readonly IntPtr[] m_Found;
+        readonly int[] m_Candidates;
+        readonly float[] m_Entries;
         readonly Native.RayHit[] m_Rays;
         readonly Native.Proxy m_Probe;
         readonly Vector2 m_HalfExtent;
@@ -39,6 +42,8 @@ namespace Touchdown.Benchmarks
         {
             m_Level = level ?? throw new ArgumentNullException(nameof(level));
             m_Found = new IntPtr[level.FixtureCount + 16];
+            m_Candidates = new int[level.FixtureCount + 16];
+            m_Entries = new float[level.FixtureCount + 16];
             m_Rays = new Native.RayHit[4];
             Vector2 half = 0.5f * probe.Size;
             Span<Vector2> points = stackalloc Vector2[4];
@@ -110,14 +115,31 @@ namespace Touchdown.Benchmarks
             int bestIndex = -1;
             Vector2 bestNormal = default, bestPoint = default;
             bool bestInside = false;
+            // Like Box2D's own tree casts (b2DynamicTree::RayCast clips its segment to the best fraction so far): the
+            // fixtures whose box (grown by the probe's reach) the sweep enters, visited in order of entry, stopping once the
+            // next entry lies beyond the best contact, which no fixture entered later can beat.
+            int candidates = 0;
             for (int k = 0; k < found; k++)
             {
                 int i = m_Level.IndexOf(m_Found[k]);
-                if (i < 0)
-                    continue;
-                Vector2 min = m_Level.Min(i) - reach, max = m_Level.Max(i) + reach;
-                if (!SegmentMeetsBox(min, max, start, d))
+                if (i < 0 || !SegmentMeetsBox(m_Level.Min(i) - reach, m_Level.Max(i) + reach, start, d, out float entry))
                     continue; // the broad phase's fat box was met, the fixture's own (grown by the probe's reach) is not
+                int at = candidates++;
+                for (; at > 0 && m_Entries[at - 1] > entry; at--)
+                {
+                    m_Entries[at] = m_Entries[at - 1];
+                    m_Candidates[at] = m_Candidates[at - 1];
+                }
+                m_Entries[at] = entry;
+                m_Candidates[at] = i;
+            }
+
+            for (int k = 0; k < candidates; k++)
+            {
+                if (m_Entries[k] > best || (query.Conservative && bestIndex >= 0 && m_Entries[k] >= best))
+                    break; // entered after the best contact (conservative: no earlier than it, only the fraction matters)
+                int i = m_Candidates[k];
+                Vector2 min = m_Level.Min(i) - reach, max = m_Level.Max(i) + reach;
                 // b2ShapeCast first: a hit at λ > 0 proves the start clear (its first separating plane lay beyond σ); λ = 0 means
                 // touching at the start. Only when it reports nothing and the probe starts within the fixture's reach is
                 // b2Distance asked whether it starts within σ (b2ShapeCast reports no initial overlap).
@@ -140,39 +162,32 @@ namespace Touchdown.Benchmarks
                     continue;
                 }
 
-                Vector2 onSurface, normal;
-                if (cast)
+                // λ = 0 (b2ShapeCast converged at the start, within its tolerance of σ) or no result: whether the probe
+                // starts within σ is measured with b2Distance, since b2ShapeCast's "touching" reaches 2.5 mm past σ.
+                bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
+                if (!cast && !nearStart)
+                    continue;
+                Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
+                if (gap.Distance > sigma + 2f * k_Tolerance)
+                    continue; // clear at the start, and b2ShapeCast found no contact
+                Vector2 onSurface = new Vector2(gap.Ax, gap.Ay);
+                Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
+                Vector2 normal = gap.Distance > 1e-6f ? away / gap.Distance
+                    : cast ? new Vector2(output.Nx, output.Ny) : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
+                if (gap.Distance > sigma)
                 {
-                    // λ = 0: b2ShapeCast converged at the start, within its tolerance of σ: touching now.
-                    normal = new Vector2(output.Nx, output.Ny);
-                    onSurface = new Vector2(output.Px, output.Py) - k_Sigma * normal;
-                }
-                else
-                {
-                    bool nearStart = start.X >= min.X && start.X <= max.X && start.Y >= min.Y && start.Y <= max.Y;
-                    if (!nearStart)
-                        continue;
-                    Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, atStart);
-                    if (gap.Distance > sigma + 2f * k_Tolerance)
-                        continue; // clear at the start, and b2ShapeCast found no contact
-                    onSurface = new Vector2(gap.Ax, gap.Ay);
-                    Vector2 away = new Vector2(gap.Bx, gap.By) - onSurface;
-                    normal = gap.Distance > 1e-6f ? away / gap.Distance : d.LengthSquared() > 0f ? -Vector2.Normalize(d) : Vector2.Zero;
-                    if (gap.Distance > sigma)
+                    // Within b2ShapeCast's tolerance of σ at the start, where it refuses to cast ("initial overlap") or
+                    // reports λ = 0: the contact, if any, is found by advancing along the normal (below).
+                    float t = Advance(i, probeCore, start, d, 0f, sigma, ref normal, ref onSurface);
+                    if (t <= 1f && (t < best || (t == best && i < bestIndex)))
                     {
-                        // Within b2ShapeCast's tolerance of σ at the start, where it refuses to cast ("initial overlap"): the
-                        // contact is found by advancing along the normal (below).
-                        float t = Advance(i, probeCore, start, d, 0f, sigma, ref normal, ref onSurface);
-                        if (t <= 1f && (t < best || (t == best && i < bestIndex)))
-                        {
-                            best = t;
-                            bestIndex = i;
-                            bestNormal = normal;
-                            bestPoint = onSurface;
-                            bestInside = false;
-                        }
-                        continue;
+                        best = t;
+                        bestIndex = i;
+                        bestNormal = normal;
+                        bestPoint = onSurface;
+                        bestInside = false;
                     }
+                    continue;
                 }
 
                 bool into = Vector2.Dot(normal, d) < -noise || d.LengthSquared() <= noise * noise;
@@ -197,12 +212,13 @@ namespace Touchdown.Benchmarks
         /// <paramref name="i"/> and the probe are σ apart: b2ShapeCast stops anywhere within 0.5·linearSlop of σ and refuses
         /// to start that close. Each step moves t by (gap − σ) / v_n, v_n the approach speed along the current normal; the gap
         /// to a convex shape is convex along the sweep, so the steps never pass the contact, and a flat face is reached in one.
-        /// Returns +∞ when the probe turns away first or the contact lies beyond the sweep's end.
+        /// Returns +∞ when the probe turns away first, the contact lies beyond the sweep's end, or the gap never comes within
+        /// 1e-5 of σ (a graze within b2ShapeCast's tolerance that does not touch).
         /// </summary>
         float Advance(int i, in Native.Proxy probeCore, Vector2 start, Vector2 d, float t, float sigma, ref Vector2 normal, ref Vector2 point)
         {
             Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
-            for (int iteration = 0; iteration < 8; iteration++)
+            for (int iteration = 0; iteration < k_AdvanceIterations; iteration++)
             {
                 Native.DistanceOutput gap = B2Geometry.Distance(m_Level.Core(i), identity, probeCore, B2Geometry.Transform(start + t * d));
                 var onSurface = new Vector2(gap.Ax, gap.Ay);
@@ -221,7 +237,9 @@ namespace Touchdown.Benchmarks
                 if (t > 1f)
                     return float.PositiveInfinity;
             }
-            return t;
+            // Not within 1e-5 of σ after every step: a graze that b2ShapeCast's tolerance (2.5 mm) took for a contact, where
+            // the gap creeps towards σ past a corner without reaching it. No contact.
+            return float.PositiveInfinity;
         }
 
         bool Ray(Vector2 from, Vector2 to, out CastHit hit)
@@ -238,11 +256,14 @@ namespace Touchdown.Benchmarks
             return true;
         }
 
-        // Slab test: does start + t·d, t in [0, 1], meet the box? A component too small to divide by keeps its coordinate.
-        static bool SegmentMeetsBox(Vector2 min, Vector2 max, Vector2 start, Vector2 d)
+        // Slab test: does start + t·d, t in [0, 1], meet the box, and at which t does it enter? A component too small to
+        // divide by keeps its coordinate.
+        static bool SegmentMeetsBox(Vector2 min, Vector2 max, Vector2 start, Vector2 d, out float entry)
         {
             float t0 = 0f, t1 = 1f;
-            return Slab(min.X, max.X, start.X, d.X, ref t0, ref t1) && Slab(min.Y, max.Y, start.Y, d.Y, ref t0, ref t1);
+            bool meets = Slab(min.X, max.X, start.X, d.X, ref t0, ref t1) && Slab(min.Y, max.Y, start.Y, d.Y, ref t0, ref t1);
+            entry = t0;
+            return meets;
         }
 
         static bool Slab(float min, float max, float p, float u, ref float t0, ref float t1)

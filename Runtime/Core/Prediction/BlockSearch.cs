@@ -23,6 +23,9 @@ namespace Touchdown
         public bool Refine;
 
         public AnalyticTrajectory Curve;
+
+        /// <summary>Polyline (fixed-step) blocks: the largest |x_{k+1} − 2·x_k + x_{k−1}| over the block's samples (<see cref="BlockSearch.LargestBend"/>).</summary>
+        public double Bend;
         public float Tolerance;
 
         /// <summary>Fixed-step model: a segment's exact hit becomes a contact only by the engine's rules (<see cref="EngineContact"/>).</summary>
@@ -45,14 +48,22 @@ namespace Touchdown
 
         public int Casts;
         public int RefinementBudget;
+
+        /// <summary><paramref name="setup"/> over the samples <paramref name="positions"/>.</summary>
+        public static SearchBlock Over(in SearchBlock setup, ReadOnlySpan<Vector2> positions)
+        {
+            SearchBlock block = setup;
+            block.Positions = positions;
+            return block;
+        }
     }
 
     /// <summary>
     /// Finds the earliest exact contact along a block of path segments while casting as little as possible.
     /// <para>
-    /// A chord from sample lo to sample hi is cast <i>conservatively</i>, inflated by the largest distance of the true path
-    /// between them from the chord (measured from the samples for the fixed-step polyline; the bound |a|·T²/8 for a curve
-    /// with acceleration at most |a| over time T). Everything the path can touch lies inside that inflated sweep, so a miss
+    /// A chord from sample lo to sample hi is cast <i>conservatively</i>, inflated by a bound on the largest distance of the
+    /// true path between them from the chord (for the fixed-step polyline, from the samples' second differences; for a curve
+    /// with acceleration at most |a| over time T, |a|·T²/8). Everything the path can touch lies inside that inflated sweep, so a miss
     /// clears all segments at once; a hit splits the span in halves, earlier half first, down to single segments that are
     /// cast exactly. Results are identical to casting every segment; the cost is one cast for a clear span and about
     /// one per halving to locate a contact.
@@ -90,7 +101,7 @@ namespace Touchdown
             {
                 float inflation = block.Skin + Widen(block.OnCurve
                     ? CurveBound(block.Curve.MaxAcceleration, (hi - lo) * block.Step)
-                    : MaxDeviation(block.Positions, lo, hi));
+                    : PolylineBound(block.Bend, hi - lo));
                 block.Casts++;
                 if (!caster.Cast(new SweepQuery(block.Positions[lo], block.Positions[hi], inflation, true,
                     (float)(block.StartTime + lo * block.Step), (float)(block.StartTime + hi * block.Step)), out CastHit reach))
@@ -127,18 +138,30 @@ namespace Touchdown
             if (!(fraction > k_SkipMargin))
                 return lo;
             float below = fraction - k_SkipMargin;
-            Vector2 a = block.Positions[lo];
-            Vector2 ab = block.Positions[hi] - a;
+            ReadOnlySpan<Vector2> points = block.Positions;
+            if (block.OnCurve)
+            {
+                // Sample j + 1 sits at chord parameter (j + 1 − lo)/n: the first segment whose end is not below the
+                // fraction is the one holding parameter `below`.
+                int n = hi - lo;
+                for (int j = lo; j < hi; j++)
+                {
+                    if (!((float)(j + 1 - lo) / n < below))
+                        return j;
+                }
+                return hi - 1;
+            }
+
+            Vector2 a = points[lo];
+            Vector2 ab = points[hi] - a;
             float lengthSquared = ab.LengthSquared();
-            if (!block.OnCurve && !(lengthSquared > 0f))
+            if (!(lengthSquared > 0f))
                 return lo; // a polyline that returns to its start: every point's closest chord point is the start itself
-            int n = hi - lo;
+            // Parameter of a point p: (p − a)·ab / |ab|²; compared as (p − a)·ab < below·|ab|² to spare a division per sample.
+            float limit = below * lengthSquared;
             for (int j = lo; j < hi; j++)
             {
-                float end = block.OnCurve
-                    ? (float)(j + 1 - lo) / n
-                    : Vector2.Dot(block.Positions[j + 1] - a, ab) / lengthSquared;
-                if (!(end < below))
+                if (!(Vector2.Dot(points[j + 1] - a, ab) < limit))
                     return j;
                 // the start parameter of segment j is the end of segment j − 1 (or 0), already below
             }
@@ -226,22 +249,47 @@ namespace Touchdown
         static float Widen(float inflation) => inflation * (1f + k_InflationMargin) + k_InflationFloor;
 
         /// <summary>
-        /// Largest distance of samples lo+1..hi−1 from the chord lo→hi. Distance to a segment is convex along each
-        /// polyline segment, so the vertices bound the whole polyline.
+        /// A bound on the largest second difference |x_{k+1} − 2·x_k + x_{k−1}| over the interior samples (world units), taken
+        /// from the float samples themselves, so it describes the polyline the exact casts sweep, rounding included. For the
+        /// engine's recurrence it is h·|v_{k+1} − v_k|: h²·|g| under plain gravity, less with damping or a speed cap.
+        /// <para>
+        /// In float: with D = x_{k+1} − x_k and D' = x_k − x_{k−1} each rounded, and d = D − D' rounded, every rounding is at
+        /// most u = 2⁻²⁴ of its result per component, so the exact second difference lies within u·(1 + u)·(|d|₁ + |D|₁ + |D'|₁)
+        /// of d (1-norms bound the 2-norm). The slack below, 2⁻²², covers that and the rounding of the bound's own sums;
+        /// |d| is widened by 2⁻²⁰ for its square root.
+        /// </para>
         /// </summary>
-        static float MaxDeviation(ReadOnlySpan<Vector2> points, int lo, int hi)
+        internal static double LargestBend(ReadOnlySpan<Vector2> points)
         {
-            Vector2 a = points[lo];
-            Vector2 ab = points[hi] - a;
-            float lengthSquared = ab.LengthSquared();
-            float worst = 0f;
-            for (int i = lo + 1; i < hi; i++)
+            const float slack = 1f / (1 << 22);
+            const float rootSlack = 1f + 1f / (1 << 20);
+            if (points.Length < 3)
+                return 0.0;
+            // max_k (|d_k| + slack·s_k) ≤ max_k |d_k| + slack·max_k s_k: one square root per block, not per sample.
+            float worstSquared = 0f, worstSize = 0f;
+            Vector2 before = points[1] - points[0];
+            for (int k = 1; k + 1 < points.Length; k++)
             {
-                Vector2 ap = points[i] - a;
-                float t = lengthSquared > 0f ? Math.Max(0f, Math.Min(1f, Vector2.Dot(ap, ab) / lengthSquared)) : 0f;
-                worst = Math.Max(worst, (ap - t * ab).Length());
+                Vector2 after = points[k + 1] - points[k];
+                Vector2 d = after - before;
+                float squared = d.X * d.X + d.Y * d.Y;
+                float size = Math.Abs(d.X) + Math.Abs(d.Y) + Math.Abs(after.X) + Math.Abs(after.Y) + Math.Abs(before.X) + Math.Abs(before.Y);
+                worstSquared = squared > worstSquared ? squared : worstSquared;
+                worstSize = size > worstSize ? size : worstSize;
+                before = after;
             }
-            return worst;
+            return (float)Math.Sqrt(worstSquared) * rootSlack + slack * worstSize;
         }
+
+        /// <summary>
+        /// A bound on the distance of a polyline of n segments from its chord, given that no second difference of its
+        /// vertices exceeds <paramref name="bend"/> (M). The deviation e_k = x_k − (x_0 + (k/n)·(x_n − x_0)) of vertex k from
+        /// the chord point at parameter k/n vanishes at both ends and has the same second differences as x, so
+        /// e_k = −Σ_j G(k, j)·Δ²x_j with the discrete Green's function G ≥ 0, Σ_j G(k, j) = k·(n − k)/2; hence
+        /// |e_k| ≤ M·k·(n − k)/2 ≤ M·⌊n²/4⌋/2 (the discrete form of |a|·T²/8). The chord point lies on the chord, and distance
+        /// to the chord is convex along each polyline segment, so the vertices bound the whole polyline. Exact for a parabola
+        /// (plain gravity): M·⌊n²/4⌋/2 is then its farthest vertex.
+        /// </summary>
+        static float PolylineBound(double bend, int n) => (float)(bend * (n * n / 4) * 0.5);
     }
 }
