@@ -71,9 +71,17 @@ namespace Touchdown
     /// </summary>
     internal static class BlockSearch
     {
-        /// <summary>Relative and absolute safety margin on conservative inflations, against float rounding.</summary>
-        const float k_InflationMargin = 1e-4f;
+        /// <summary>
+        /// Absolute margin on conservative inflations: the inflation is skin + bound in float, which may round down by half
+        /// an ulp of the skin (at most 2⁻²⁴·<see cref="PredictionLimits.MaxContactOffset"/> ≈ 6·10⁻⁸), eating a bound far
+        /// smaller than the skin. The bounds themselves need no relative margin: the polyline's carries the rounding slack of
+        /// <see cref="LargestBend"/> (≥ 2⁻²⁰ of it, against 2⁻²⁴ lost when it is rounded to float), the curve's the
+        /// sample-rounding term of <see cref="CurveInflation"/> (≥ 2⁻²⁰ of it).
+        /// </summary>
         const float k_InflationFloor = 1e-6f;
+
+        /// <summary>Sample-rounding allowance of the curve's inflation per unit of <see cref="RoundingScale"/> (16·2⁻²⁴; see <see cref="CurveInflation"/>).</summary>
+        const double k_CurveRounding = 16.0 / (1 << 24);
 
         /// <summary>Chord parameter kept back from a conservative hit's fraction before skipping, against float rounding.</summary>
         const float k_SkipMargin = 1e-4f;
@@ -100,7 +108,7 @@ namespace Touchdown
             if (probe)
             {
                 float inflation = block.Skin + Widen(block.OnCurve
-                    ? CurveBound(block.Curve.MaxAcceleration, (hi - lo) * block.Step)
+                    ? CurveInflation(block.Curve, block.StartTime + lo * block.Step, block.StartTime + hi * block.Step)
                     : PolylineBound(block.Bend, hi - lo));
                 block.Casts++;
                 if (!caster.Cast(new SweepQuery(block.Positions[lo], block.Positions[hi], inflation, true,
@@ -181,7 +189,7 @@ namespace Touchdown
 
         /// <summary>
         /// Analytic refinement of the curve between ta and tb. The chord sits at most s = |a|·(tb−ta)²/8 from the curve
-        /// (the sagitta). While s exceeds the tolerance, a chord cast inflated by s decides whether the curve can touch
+        /// (the sagitta). While s exceeds the tolerance, a chord cast inflated by s (and the samples' rounding, <see cref="CurveInflation"/>) decides whether the curve can touch
         /// anything here at all (a corner only the chord cuts is rejected), then the interval is halved, earlier half first.
         /// Once s is within tolerance the chord is cast exactly. A chord s away from the curve meets a surface crossed at
         /// incidence θ up to s / sin θ away from the curve's contact, along the surface; sin θ = |n·d̂| for the unit chord
@@ -198,7 +206,7 @@ namespace Touchdown
             if (sagitta > block.Tolerance && canDescend)
             {
                 block.Casts++;
-                if (!caster.Cast(new SweepQuery(pa, pb, Widen(sagitta), true, (float)ta, (float)tb), out hit))
+                if (!caster.Cast(new SweepQuery(pa, pb, Widen(CurveInflation(block.Curve, ta, tb)), true, (float)ta, (float)tb), out hit))
                 {
                     hitTime = 0f;
                     return false;
@@ -246,7 +254,34 @@ namespace Touchdown
         /// <summary>|a|·T²/8: the farthest a curve with acceleration at most |a| strays from its chord over time T.</summary>
         static float CurveBound(float maxAcceleration, double duration) => (float)(maxAcceleration * duration * duration * 0.125);
 
-        static float Widen(float inflation) => inflation * (1f + k_InflationMargin) + k_InflationFloor;
+        static float Widen(float inflation) => inflation + k_InflationFloor;
+
+        /// <summary>
+        /// The conservative inflation of the curve's chord from time ta to tb: its distance bound |a|·T²/8 for the float
+        /// samples' true span, plus their rounding. The samples are <see cref="AnalyticTrajectory.PositionAt"/> at float times:
+        /// a time t rounds by at most 2⁻²⁴·t, so the span between the chord's ends is at most (tb − ta) + 2⁻²³·tb; and each
+        /// sample is x0 + v0·t + a·t²/2 summed in float, a handful of roundings each at most 2⁻²⁴ of the terms, so it sits
+        /// within 3·2⁻²⁴·S per component (√2 of that in length) of the curve, S = <see cref="RoundingScale"/> at tb. A sample
+        /// and the chord's two ends each off by that move the sample's distance from the chord by at most twice it:
+        /// 6√2·2⁻²⁴·S &lt; 16·2⁻²⁴·S. Without this term a launch far from the origin (coordinates of 10⁴ and more, or a
+        /// path through the origin after travelling far) has samples outside the inflated sweep by many times the bound.
+        /// </summary>
+        static float CurveInflation(in AnalyticTrajectory curve, double ta, double tb)
+        {
+            double span = tb - ta + tb / (1 << 23);
+            return (float)((double)CurveBound(curve.MaxAcceleration, span) + k_CurveRounding * RoundingScale(curve, tb));
+        }
+
+        /// <summary>
+        /// |x0|₁ + |v0|₁·t + |a|·t², a bound on the size of the terms summed for the curve's position up to time t (with
+        /// controller gravity, the distance along gravity is at most |u0|·t + |a|·t²/2 and the part across it |v0|·t).
+        /// </summary>
+        static double RoundingScale(in AnalyticTrajectory curve, double t)
+        {
+            Vector2 start = curve.PositionAt(0f);
+            Vector2 velocity = curve.VelocityAt(0f);
+            return Math.Abs(start.X) + Math.Abs(start.Y) + (Math.Abs(velocity.X) + Math.Abs(velocity.Y)) * t + (double)curve.MaxAcceleration * t * t;
+        }
 
         /// <summary>
         /// A bound on the largest second difference |x_{k+1} − 2·x_k + x_{k−1}| over the interior samples (world units), taken

@@ -14,7 +14,7 @@ namespace Touchdown.Tests
     public class InflationMarginTests
     {
         const int k_Seed = 20261218;
-        const int k_Scenes = 400;
+        const int k_Scenes = 600;
 
         /// <summary>Passes every query to a test world and keeps the conservative ones.</summary>
         sealed class RecordingCaster : ISegmentCaster
@@ -45,7 +45,7 @@ namespace Touchdown.Tests
 
         static Scene MakeScene(Random random, int index, MotionModel model)
         {
-            int kind = index % 5;
+            int kind = index % 6;
             double offset = kind == 1 ? Math.Pow(10, 4 + 2 * random.NextDouble()) * (random.NextDouble() < 0.5 ? -1 : 1) : 0;
             double offsetY = kind == 1 ? Math.Pow(10, 4 + 2 * random.NextDouble()) * (random.NextDouble() < 0.5 ? -1 : 1) : 0;
             float step = kind == 2 ? (float)(1e-4 + random.NextDouble() * 1e-3) : (float)(0.005 + random.NextDouble() * 0.045);
@@ -66,6 +66,15 @@ namespace Touchdown.Tests
                 velocity = new Vector2(random.Next(-40, 40) / 4f, random.Next(-40, 40) / 4f);
             }
 
+            if (kind == 5)
+            {
+                // A bound far below half an ulp of a large skin: skin + bound rounds back to the skin.
+                step = (float)(1e-3 + random.NextDouble() * 9e-3);
+                double weak = Math.Pow(10, -5 + 3 * random.NextDouble());
+                g = new Vector2((float)(weak * Math.Cos(angle)), (float)(weak * Math.Sin(angle)));
+                velocity *= 0.03f;
+            }
+
             var settings = PredictionSettings.Default;
             settings.Model = model;
             settings.FixedDeltaTime = step;
@@ -73,7 +82,8 @@ namespace Touchdown.Tests
             settings.MaxSteps = 200 + random.Next(200);
             settings.MaxTime = 600f;
             double skin = random.NextDouble();
-            settings.ContactOffset = skin < 0.3 ? 0f : skin < 0.6 ? 0.01f : (float)(random.NextDouble() * 0.2);
+            settings.ContactOffset = kind == 5 ? (float)(0.25 + random.NextDouble() * 0.75)
+                : skin < 0.3 ? 0f : skin < 0.6 ? 0.01f : (float)(random.NextDouble() * 0.2);
             settings.MaxTranslationSpeed = 1e6f;
             float damping = model == MotionModel.FixedStep && random.NextDouble() < 0.3 ? (float)(random.NextDouble() * 2) : 0f;
 
@@ -91,7 +101,7 @@ namespace Touchdown.Tests
                 Launch = new LaunchState(position, velocity, g, 1f, damping),
                 Settings = settings,
                 World = world,
-                Kind = new[] { "normal", "large coordinates", "tiny step", "near-zero gravity", "float-exact parabola" }[kind],
+                Kind = new[] { "normal", "large coordinates", "tiny step", "near-zero gravity", "float-exact parabola", "large skin, weak gravity" }[kind],
             };
         }
 
