@@ -55,7 +55,7 @@ namespace Touchdown
 
         /// <summary>
         /// "Where would I bounce if I were launched from here with this velocity?": as <see cref="PredictBounces(Span{BounceContact}, int, Vector3[], out int)"/>
-        /// from a hypothetical launch of the Rigidbody2D (its gravity scale, damping and materials). What <see cref="ArcSource.AimedLaunch"/>
+        /// from a hypothetical launch of the Rigidbody2D (its gravity scale, damping and materials). What <see cref="LandingArcRenderer.AimedLaunch"/>
         /// and the Edit-mode gizmo draw through bounces. Changes neither <see cref="LastPrediction"/> nor the events; allocates nothing and never throws.
         /// </summary>
         /// <param name="launchPosition">Where the body's position (<c>Rigidbody2D.position</c>) starts (world units).</param>

@@ -9,22 +9,22 @@ namespace Touchdown
         /// <summary>How the path is generated (default <see cref="MotionModel.FixedStep"/>, matching Unity physics).</summary>
         public MotionModel Model { get => m_Settings.Model; set { m_Settings.Model = value; ClampSerializedValues(); } }
 
-        /// <summary>Sampling step of the analytic and paper models (seconds, [<see cref="PredictionLimits.MinTimeStep"/>, <see cref="PredictionLimits.MaxTimeStep"/>]). The fixed-step model uses <c>Time.fixedDeltaTime</c>.</summary>
+        /// <summary>Sampling step of the analytic and paper models (seconds, [0.0001, 1]). The fixed-step model uses <c>Time.fixedDeltaTime</c>.</summary>
         public float TimeStep { get => m_Settings.TimeStep; set { m_Settings.TimeStep = value; ClampSerializedValues(); } }
 
-        /// <summary>Most steps searched, [<see cref="PredictionLimits.MinSteps"/>, <see cref="PredictionLimits.MaxSteps"/>].</summary>
+        /// <summary>Most steps searched, [1, 100 000].</summary>
         public int MaxSteps { get => m_Settings.MaxSteps; set { m_Settings.MaxSteps = value; ClampSerializedValues(); } }
 
-        /// <summary>Longest flight searched (seconds, up to <see cref="PredictionLimits.MaxPredictionTime"/>).</summary>
+        /// <summary>Longest flight searched (seconds, up to 600).</summary>
         public float MaxTime { get => m_Settings.MaxTime; set { m_Settings.MaxTime = value; ClampSerializedValues(); } }
 
         /// <summary>Largest fall speed along gravity (world units per second); 0 means none.</summary>
         public float TerminalSpeed { get => m_Settings.TerminalSpeed; set { m_Settings.TerminalSpeed = value; ClampSerializedValues(); } }
 
-        /// <summary>Gravity multiplier while rising, [0, <see cref="PredictionLimits.MaxGravityMultiplier"/>].</summary>
+        /// <summary>Gravity multiplier while rising, [0, 100].</summary>
         public float RiseGravityMultiplier { get => m_Settings.RiseGravityMultiplier; set { m_Settings.RiseGravityMultiplier = value; ClampSerializedValues(); } }
 
-        /// <summary>Gravity multiplier while falling, [0, <see cref="PredictionLimits.MaxGravityMultiplier"/>].</summary>
+        /// <summary>Gravity multiplier while falling, [0, 100].</summary>
         public float FallGravityMultiplier { get => m_Settings.FallGravityMultiplier; set { m_Settings.FallGravityMultiplier = value; ClampSerializedValues(); } }
 
         /// <summary>Layers the body can land on (default: all but Ignore Raycast).</summary>
@@ -45,7 +45,7 @@ namespace Touchdown
         /// <summary>Capsule axis.</summary>
         public CapsuleDirection2D CapsuleDirection { get => m_Settings.CapsuleDirection; set { m_Settings.CapsuleDirection = value; ClampSerializedValues(); } }
 
-        /// <summary>Steepest surface counted as ground (degrees from up, [0, <see cref="PredictionLimits.MaxGroundAngle"/>]).</summary>
+        /// <summary>Steepest surface counted as ground (degrees from up, [0, 89]).</summary>
         public float MaxGroundAngle { get => m_Settings.MaxGroundAngle; set { m_Settings.MaxGroundAngle = value; ClampSerializedValues(); } }
 
         /// <summary>True to land on trigger colliders too (default false).</summary>
