@@ -83,7 +83,18 @@ namespace Touchdown
         /// <summary>Sample-rounding allowance of the curve's inflation per unit of <see cref="RoundingScale"/> (16·2⁻²⁴; see <see cref="CurveInflation"/>).</summary>
         const double k_CurveRounding = 16.0 / (1 << 24);
 
-        /// <summary>Chord parameter kept back from a conservative hit's fraction before skipping, against float rounding.</summary>
+        /// <summary>
+        /// Chord parameter kept back from a conservative hit's fraction before skipping (<see cref="FirstReachable"/>), against
+        /// rounding. Anything a skipped segment's exact sweep touches is reached by the inflated sweep a parameter gap
+        /// (inflation − skin − deviation)/|chord| before that segment's end, and the inflations' slack makes the gap at least
+        /// about 2⁻²⁴·⌊n²/4⌋·4/n for n segments (<see cref="LargestBend"/>; 16·2⁻²⁴ and more on the curve,
+        /// <see cref="CurveInflation"/>), while the parameter comparisons below round by up to about 3·2⁻²⁴ and a caster's
+        /// float fraction by 2⁻²⁴ more. For spans of two or three segments (gap 2·2⁻²⁴ and 2.7·2⁻²⁴) the gap alone does not
+        /// cover that, and a real caster's fraction may also be late by its own solver's tolerance: 10⁻⁴ covers both, at the
+        /// cost of casting a few segments again. Seeded adversarial scenes (ConservativeSkipTests: walls across fast, nearly
+        /// straight paths at a sample, where the gap reaches the values above) give the result of casting every step with
+        /// or without it: it is kept for the worst case of the rounding, which those scenes do not reach.
+        /// </summary>
         const float k_SkipMargin = 1e-4f;
 
         /// <summary>
