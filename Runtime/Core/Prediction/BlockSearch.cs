@@ -76,7 +76,7 @@ namespace Touchdown
         /// an ulp of the skin (at most 2⁻²⁴·<see cref="PredictionLimits.MaxContactOffset"/> ≈ 6·10⁻⁸), eating a bound far
         /// smaller than the skin. The bounds themselves need no relative margin: the polyline's carries the rounding slack of
         /// <see cref="LargestBend"/> (≥ 2⁻²⁰ of it, against 2⁻²⁴ lost when it is rounded to float), the curve's the
-        /// sample-rounding term of <see cref="CurveInflation"/> (≥ 2⁻²⁰ of it).
+        /// sample-rounding term of <see cref="CurveInflation"/> (at least 2⁻¹⁷ of it, as its scale is at least 8·|a|·T²/8).
         /// </summary>
         const float k_InflationFloor = 1e-6f;
 
@@ -268,20 +268,18 @@ namespace Touchdown
         static float Widen(float inflation) => inflation + k_InflationFloor;
 
         /// <summary>
-        /// The conservative inflation of the curve's chord from time ta to tb: its distance bound |a|·T²/8 for the float
-        /// samples' true span, plus their rounding. The samples are <see cref="AnalyticTrajectory.PositionAt"/> at float times:
-        /// a time t rounds by at most 2⁻²⁴·t, so the span between the chord's ends is at most (tb − ta) + 2⁻²³·tb; and each
-        /// sample is x0 + v0·t + a·t²/2 summed in float, a handful of roundings each at most 2⁻²⁴ of the terms, so it sits
-        /// within 3·2⁻²⁴·S per component (√2 of that in length) of the curve, S = <see cref="RoundingScale"/> at tb. A sample
-        /// and the chord's two ends each off by that move the sample's distance from the chord by at most twice it:
-        /// 6√2·2⁻²⁴·S &lt; 16·2⁻²⁴·S. Without this term a launch far from the origin (coordinates of 10⁴ and more, or a
-        /// path through the origin after travelling far) has samples outside the inflated sweep by many times the bound.
+        /// The conservative inflation of the curve's chord from time ta to tb: its distance bound |a|·T²/8 plus the rounding
+        /// of the float samples. A sample is <see cref="AnalyticTrajectory.PositionAt"/> at a float time, x0 + v0·t + a·t²/2
+        /// summed in float: a handful of roundings, each at most 2⁻²⁴ of the terms, put it within 3·2⁻²⁴·S per component
+        /// (√2 of that in length) of the curve, S = <see cref="RoundingScale"/> at tb. A sample and the chord's two ends each
+        /// off by that move the sample's distance from the chord by at most twice it: 6√2·2⁻²⁴·S &lt; 16·2⁻²⁴·S. The same
+        /// term covers the float times: a time off by 2⁻²⁴·t lengthens the span by at most 2⁻²³·tb, which grows |a|·T²/8 by
+        /// at most |a|·T·tb·2⁻²⁵ ≤ 2⁻²⁵·S, and the float evaluation of the bound itself (a few 2⁻²⁴ of it, and |a|·T²/8 ≤ S/8).
+        /// Without this term a launch far from the origin (coordinates of 10⁴ and more), or a path through the origin after
+        /// travelling far, has samples outside the inflated sweep by many times the bound (InflationMarginTests).
         /// </summary>
-        static float CurveInflation(in AnalyticTrajectory curve, double ta, double tb)
-        {
-            double span = tb - ta + tb / (1 << 23);
-            return (float)((double)CurveBound(curve.MaxAcceleration, span) + k_CurveRounding * RoundingScale(curve, tb));
-        }
+        static float CurveInflation(in AnalyticTrajectory curve, double ta, double tb) =>
+            (float)((double)CurveBound(curve.MaxAcceleration, tb - ta) + k_CurveRounding * RoundingScale(curve, tb));
 
         /// <summary>
         /// |x0|₁ + |v0|₁·t + |a|·t², a bound on the size of the terms summed for the curve's position up to time t (with

@@ -15,6 +15,8 @@ namespace Touchdown.Tests
     {
         const int k_Seed = 20261218;
         const int k_Scenes = 600;
+        const string k_Large = "large coordinates";
+        const string k_Exact = "float-exact parabola";
 
         /// <summary>Passes every query to a test world and keeps the conservative ones.</summary>
         sealed class RecordingCaster : ISegmentCaster
@@ -101,7 +103,7 @@ namespace Touchdown.Tests
                 Launch = new LaunchState(position, velocity, g, 1f, damping),
                 Settings = settings,
                 World = world,
-                Kind = new[] { "normal", "large coordinates", "tiny step", "near-zero gravity", "float-exact parabola", "large skin, weak gravity" }[kind],
+                Kind = new[] { "normal", k_Large, "tiny step", "near-zero gravity", k_Exact, "large skin, weak gravity" }[kind],
             };
         }
 
@@ -122,6 +124,7 @@ namespace Touchdown.Tests
             var random = new Random(k_Seed);
             var failures = new List<string>();
             int queries = 0;
+            double tightest = double.PositiveInfinity;
             for (int scene = 0; scene < k_Scenes; scene++)
             {
                 Scene s = MakeScene(random, scene, MotionModel.FixedStep);
@@ -148,12 +151,17 @@ namespace Touchdown.Tests
                     for (int k = lo; k <= hi; k++)
                         deviation = Math.Max(deviation, Distance(samples[k].X, samples[k].Y, q.Start, q.End));
                     double covered = (double)q.Inflation - s.Settings.ContactOffset;
+                    if (s.Kind == k_Exact && deviation > 0)
+                        tightest = Math.Min(tightest, (covered - deviation) / deviation);
                     if (covered < deviation)
                         failures.Add($"scene {scene} ({s.Kind}) samples {lo}..{hi}: inflation − skin {covered:R} < deviation {deviation:R}");
                 }
             }
             Assert.That(queries, Is.GreaterThan(k_Scenes));
             Assert.That(failures, Is.Empty, $"seed {k_Seed}: {failures.Count} of {queries} conservative queries too thin; first: {(failures.Count > 0 ? failures[0] : "")}");
+            // The float-exact parabolas reach the bound: their inflation exceeds the farthest vertex only by the rounding slack
+            // of the second differences (under 10⁻⁴ of it), so any inflation thinner than the bound fails above.
+            Assert.That(tightest, Is.LessThan(1e-4), $"seed {k_Seed}: closest relative slack of a float-exact parabola");
         }
 
         [Test]
@@ -162,6 +170,7 @@ namespace Touchdown.Tests
             var random = new Random(k_Seed + 1);
             var failures = new List<string>();
             int queries = 0;
+            double fullest = 0;
             for (int scene = 0; scene < k_Scenes; scene++)
             {
                 Scene s = MakeScene(random, scene, MotionModel.Analytic);
@@ -184,12 +193,16 @@ namespace Touchdown.Tests
                         Vector2 f = curve.PositionAt((float)t);
                         deviation = Math.Max(deviation, Distance(f.X, f.Y, q.Start, q.End));
                     }
+                    if (s.Kind == k_Large)
+                        fullest = Math.Max(fullest, deviation / q.Inflation);
                     if (q.Inflation < deviation)
                         failures.Add($"scene {scene} ({s.Kind}) t {q.StartTime:R}..{q.EndTime:R}: inflation {q.Inflation:R} < deviation {deviation:R}");
                 }
             }
             Assert.That(queries, Is.GreaterThan(k_Scenes));
             Assert.That(failures, Is.Empty, $"seed {k_Seed + 1}: {failures.Count} of {queries} conservative queries too thin; first: {(failures.Count > 0 ? failures[0] : "")}");
+            // Far from the origin the rounding allowance is what covers the samples, and they use a good part of it.
+            Assert.That(fullest, Is.GreaterThan(0.5), $"seed {k_Seed + 1}: largest share of the inflation a far-off curve uses");
         }
     }
 }
