@@ -11,8 +11,9 @@ namespace Touchdown
     /// <item><description><b>conservative</b> (<see cref="Conservative"/> true): answer only "could anything be touched?": report any
     /// surface within reach of the inflated probe, whatever its normal or side, including one overlapping at the start.
     /// A conservative miss guarantees every exact sweep inside the inflated region misses too. A conservative hit's
-    /// <see cref="CastHit.Fraction"/> must be at most the fraction at which the inflated probe first touches anything (0 is
-    /// always allowed): the solver skips the part of the path covered before it.</description></item>
+    /// <see cref="CastHit.Fraction"/> must be at most the fraction at which the inflated probe first touches anything, or
+    /// later than it by no more than 10⁻⁴ (an engine's time-of-impact tolerance; 0 is always allowed): the solver keeps
+    /// that much back and skips the part of the path covered before it.</description></item>
     /// </list>
     /// </summary>
     public readonly struct SweepQuery

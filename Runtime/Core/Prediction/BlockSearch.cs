@@ -84,16 +84,12 @@ namespace Touchdown
         const double k_CurveRounding = 16.0 / (1 << 24);
 
         /// <summary>
-        /// Chord parameter kept back from a conservative hit's fraction before skipping (<see cref="FirstReachable"/>), against
-        /// rounding. Anything a skipped segment's exact sweep touches is reached by the inflated sweep a parameter gap
-        /// (inflation − skin − deviation)/|chord| before that segment's end, and the inflations' slack makes the gap at least
-        /// about 2⁻²⁴·⌊n²/4⌋·4/n for n segments (<see cref="LargestBend"/>; 16·2⁻²⁴ and more on the curve,
-        /// <see cref="CurveInflation"/>), while the parameter comparisons below round by up to about 3·2⁻²⁴ and a caster's
-        /// float fraction by 2⁻²⁴ more. For spans of two or three segments (gap 2·2⁻²⁴ and 2.7·2⁻²⁴) the gap alone does not
-        /// cover that, and a real caster's fraction may also be late by its own solver's tolerance: 10⁻⁴ covers both, at the
-        /// cost of casting a few segments again. Seeded adversarial scenes (ConservativeSkipTests: walls across fast, nearly
-        /// straight paths at a sample, where the gap reaches the values above) give the result of casting every step with
-        /// or without it: it is kept for the worst case of the rounding, which those scenes do not reach.
+        /// Chord parameter kept back from a conservative hit's fraction before skipping (<see cref="FirstReachable"/>): the
+        /// 10⁻⁴ by which <see cref="SweepQuery"/> lets a caster report a conservative hit late (an engine's time-of-impact
+        /// tolerance; Unity's shape casts are Box2D's). It also covers the rounding of the parameter comparisons below
+        /// (about 3·2⁻²⁴) and of a float fraction (2⁻²⁴ more), which the inflations' own slack, about 2⁻²⁴·⌊n²/4⌋·4/n for n
+        /// segments (<see cref="LargestBend"/>), does not cover alone for spans of two or three segments. Without it a caster
+        /// late by 0.9·10⁻⁴ loses landings that casting every step finds (ConservativeSkipTests).
         /// </summary>
         const float k_SkipMargin = 1e-4f;
 

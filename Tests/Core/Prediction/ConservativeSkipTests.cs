@@ -17,7 +17,17 @@ namespace Touchdown.Tests
         const int k_Scenes = 3000;
 
         [Test]
-        public void WallJustBeforeASample_BlockSearchEqualsCastingEveryStep()
+        public void WallJustBeforeASample_BlockSearchEqualsCastingEveryStep() => RunScenes(0f);
+
+        /// <summary>
+        /// A caster may report a conservative hit up to 10⁻⁴ of the sweep late (<see cref="SweepQuery"/>: an engine's
+        /// time-of-impact tolerance, as Box2D's shape cast has); the search keeps that much back before it skips, so such a
+        /// caster still gets the answer of casting every step. This caster is late by 0.9·10⁻⁴ on every conservative hit.
+        /// </summary>
+        [Test]
+        public void CasterLateWithinTheTolerance_BlockSearchEqualsCastingEveryStep() => RunScenes(0.9e-4f);
+
+        static void RunScenes(float lateness)
         {
             var random = new Random(k_Seed);
             int landed = 0;
@@ -67,9 +77,9 @@ namespace Touchdown.Tests
                 world.Add(centre - half * across, centre + half * across);
 
                 int expectedStep = PerStepLoop.FirstContact(world, launch, settings, out CastHit expected, out _);
-                var caster = new SegmentTestCaster(world);
+                var caster = new LateConservativeCaster(new SegmentTestCaster(world), lateness);
                 LandingResult result = LandingSolver.Predict(launch, settings, ref caster);
-                Assert.That(result.Step, Is.EqualTo(expectedStep), $"seed {k_Seed} scene {scene}: contact step (wall before sample {target})");
+                Assert.That(result.Step, Is.EqualTo(expectedStep), $"seed {k_Seed} scene {scene}: contact step (wall before sample {target}, lateness {lateness})");
                 if (expectedStep > 0)
                 {
                     landed++;
@@ -78,6 +88,33 @@ namespace Touchdown.Tests
                 }
             }
             Assert.That(landed, Is.GreaterThan(k_Scenes / 2), "most walls are reached");
+        }
+
+        /// <summary>Reports every conservative hit <c>lateness</c> of the sweep later than the inner caster (at most 1).</summary>
+        struct LateConservativeCaster : ISegmentCaster
+        {
+            SegmentTestCaster m_Inner;
+            readonly float m_Lateness;
+
+            public LateConservativeCaster(SegmentTestCaster inner, float lateness)
+            {
+                m_Inner = inner;
+                m_Lateness = lateness;
+            }
+
+            public bool SupportsProbe => m_Inner.SupportsProbe;
+
+            public bool Cast(in SweepQuery query, out CastHit hit)
+            {
+                if (!m_Inner.Cast(query, out hit))
+                    return false;
+                if (query.Conservative && m_Lateness > 0f)
+                {
+                    float fraction = Math.Min(1f, hit.Fraction + m_Lateness);
+                    hit = new CastHit(hit.Point, hit.Normal, Vector2.Lerp(query.Start, query.End, fraction), fraction, hit.SurfaceId, hit.StartedInside && fraction == 0f);
+                }
+                return true;
+            }
         }
     }
 }
