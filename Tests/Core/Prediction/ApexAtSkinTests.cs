@@ -9,9 +9,8 @@ namespace Touchdown.Tests
     /// skin. The segment into the apex touches at its very end and the next one leaves, so whether the engine registers
     /// the ceiling is decided by rounding, and a block's conservative chord touches it within rounding of its inflation.
     /// The block search must still give the step the plain loop gives that casts every physics step itself (PerStepLoop),
-    /// over the test's own double-precision caster. (Deleting BlockSearch's inflation and skip margins, and the rounding
-    /// slack of its polyline bound, does not make this fail: the bound from the float samples' second differences already
-    /// exceeds the true deviation by more than the rounding these margins guard against.)
+    /// over the test's own double-precision caster. (The margins themselves are held by InflationMarginTests and
+    /// ConservativeSkipTests, which fail without them.)
     /// </summary>
     public class ApexAtSkinTests
     {
