@@ -21,6 +21,11 @@ namespace Touchdown
         internal int[] NodeFirst = Array.Empty<int>();
         internal int[] NodeCount = Array.Empty<int>();
         internal int[] Order = Array.Empty<int>();
+
+        // Node i's bounding disc: the centre of its box and a radius reaching the box's corners (the box holds every primitive of
+        // the subtree, radius and rounding pad included), for the query's bound on a node much smaller than the probe.
+        internal Vector2[] NodeCenter = Array.Empty<Vector2>();
+        internal float[] NodeRadius = Array.Empty<float>();
         internal int Nodes;
 
         /// <summary>Grows the arrays so a tree over <paramref name="primitiveCount"/> primitives fits.</summary>
@@ -35,6 +40,8 @@ namespace Touchdown
             NodeMax = new Vector2[2 * capacity];
             NodeFirst = new int[2 * capacity];
             NodeCount = new int[2 * capacity];
+            NodeCenter = new Vector2[2 * capacity];
+            NodeRadius = new float[2 * capacity];
         }
 
         /// <summary>Rebuilds the tree over every primitive of <paramref name="store"/> (after <see cref="Reserve"/>).</summary>
@@ -65,6 +72,10 @@ namespace Touchdown
 
             NodeMin[node] = min;
             NodeMax[node] = max;
+            // Half the diagonal, widened by more than the float rounding of the centre and of the length itself.
+            NodeCenter[node] = 0.5f * (min + max);
+            float size = Math.Max(Math.Max(Math.Abs(min.X), Math.Abs(min.Y)), Math.Max(Math.Abs(max.X), Math.Abs(max.Y)));
+            NodeRadius[node] = 0.5f * Vector2.Distance(min, max) * (1f + 1e-6f) + 1e-6f * size;
             if (hi - lo <= k_LeafSize)
             {
                 NodeFirst[node] = lo;
@@ -123,6 +134,14 @@ namespace Touchdown
                 else
                     return;
             }
+        }
+
+        /// <summary>The first primitive of <paramref name="node"/>'s subtree (its leftmost leaf's first entry).</summary>
+        internal int AnyPrimitive(int node)
+        {
+            while (NodeCount[node] == 0)
+                node = NodeFirst[node];
+            return Order[NodeFirst[node]];
         }
 
         static uint Next(ref uint state)

@@ -75,6 +75,28 @@ namespace Touchdown
                 if (stackEntry[top] > bestT || (conservative && bestPrimitive >= 0 && stackEntry[top] >= bestT))
                     continue;
 
+                if (conservative && coreCount <= 2 && index.NodeRadius[node] < k_TinyPrimitive * reachMax)
+                {
+                    // A whole subtree much smaller than the probe (a run of centimetre segments under a metre-sized probe): as for
+                    // a tiny primitive below, its bounding disc's entry stands for all of it, the probe grown by at most the
+                    // disc's diameter, a superset the sweep contract allows.
+                    Vector2 centre = index.NodeCenter[node] - start;
+                    if (CapsuleBound.DiscEntry(centre, index.NodeRadius[node] + probeRadius, core, coreCount, d, bestT, out float nodeT) &&
+                        (bestPrimitive < 0 || nodeT < bestT))
+                    {
+                        bestT = nodeT;
+                        bestPrimitive = index.AnyPrimitive(node);
+                        bestFromBound = true;
+                        boundA = centre;
+                        boundB = centre;
+                        bestInside = nodeT <= 0f;
+                        if (bestT <= 0f)
+                            break; // nothing can be reached before the start
+                    }
+
+                    continue;
+                }
+
                 int first = index.NodeFirst[node];
                 int count = index.NodeCount[node];
                 if (count == 0)
