@@ -57,7 +57,12 @@ namespace Touchdown
         public float StepSize => m_Step;
 
         /// <summary>Seconds simulated so far: <see cref="StepCount"/> × h.</summary>
-        public float Time => (float)(StepCount * (double)m_Step);
+        public float Time
+        {
+            // Inlined, so that a hook which ignores the time (NoExtraAcceleration) costs no call per step.
+            [MethodImpl(MethodImplOptions.AggressiveInlining)]
+            get => (float)(StepCount * (double)m_Step);
+        }
 
         /// <summary>Advances one fixed step.</summary>
         /// <typeparam name="THook">The extra-acceleration hook (a struct; never boxed).</typeparam>
