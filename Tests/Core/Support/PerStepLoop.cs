@@ -14,6 +14,14 @@ namespace Touchdown.Tests
         /// <summary>The registered step (0 for none), the contact (for a TOI, the sweep's hit at separation T) and the casts counted, one segment at a time.</summary>
         public static int FirstContact(SegmentTestWorld world, in LaunchState launch, in PredictionSettings settings, out CastHit hit, out int casts)
         {
+            var caster = new SegmentTestCaster(world);
+            return FirstContact(ref caster, launch, settings, out hit, out casts);
+        }
+
+        /// <summary>The same loop over any caster (e.g. a <see cref="ReferenceCaster"/> with a shaped probe).</summary>
+        public static int FirstContact<TCaster>(ref TCaster caster, in LaunchState launch, in PredictionSettings settings, out CastHit hit, out int casts)
+            where TCaster : ISegmentCaster
+        {
             var integrator = new FixedStepIntegrator(launch, settings);
             var hook = new NoExtraAcceleration();
             double skin = settings.ContactOffset;
@@ -27,21 +35,21 @@ namespace Touchdown.Tests
                 integrator.Step(ref hook);
                 Vector2 to = integrator.Position;
                 casts++;
-                if (!world.Cast(new SweepQuery(from, to, settings.ContactOffset, false), out hit))
+                if (!caster.Cast(new SweepQuery(from, to, settings.ContactOffset, false), out hit))
                     continue;
                 if (hit.StartedInside)
                     return step;
                 casts++;
                 if (settings.CollisionDetection == CollisionDetection.Continuous
-                    && world.Cast(new SweepQuery(from, to, target - tolerance, false), out hit))
+                    && caster.Cast(new SweepQuery(from, to, target - tolerance, false), out hit))
                 {
-                    world.Cast(new SweepQuery(from, to, target, false), out hit); // where the TOI phase stops the body
+                    caster.Cast(new SweepQuery(from, to, target, false), out hit); // where the TOI phase stops the body
                     return step;
                 }
                 if (step == settings.EffectiveSteps)
                     return 0;
                 casts++;
-                if (world.Cast(new SweepQuery(to, to, settings.ContactOffset, false), out hit))
+                if (caster.Cast(new SweepQuery(to, to, settings.ContactOffset, false), out hit))
                     return step + 1;
             }
             hit = default;
