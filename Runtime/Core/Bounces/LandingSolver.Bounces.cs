@@ -61,8 +61,9 @@ namespace Touchdown
         /// <summary>
         /// As <see cref="PredictBounces{TCaster, TMaterials}(in LaunchState, in PredictionSettings, ref TCaster, ref TMaterials, Span{BounceContact})"/> on terrain that may move (moving platforms): each contact is
         /// solved on the body's velocity relative to the surface (a Box2D kinematic body has infinite mass) and the surface's
-        /// velocity is added back. A caster of moving terrain usually implements <see cref="ISurfaceMotion"/> itself and is
-        /// passed as both <paramref name="caster"/> and <paramref name="motion"/> (a copy).
+        /// velocity is added back. A caster of moving terrain usually implements <see cref="ISurfaceMotion"/> itself: pass the
+        /// same variable as both <paramref name="caster"/> and <paramref name="motion"/> (<c>ref caster, ref materials, ref caster</c>),
+        /// not a copy, so state the caster keeps in its own fields is seen by both.
         /// </summary>
         /// <typeparam name="TCaster">The caster type; structs are used in place, never boxed.</typeparam>
         /// <typeparam name="TMaterials">The surface material lookup; structs are used in place, never boxed.</typeparam>

@@ -33,13 +33,22 @@ namespace Touchdown
         /// <summary>What is fixed.</summary>
         internal Quantity Fixed { get; }
 
-        /// <summary>The fixed value: world units per second (speed), seconds (flight time) or world units (apex height); 0 for <see cref="Quantity.None"/>.</summary>
+        /// <summary>True for <see cref="Speed"/>: the launch speed is fixed.</summary>
+        public bool FixesSpeed => Fixed == Quantity.Speed;
+
+        /// <summary>True for <see cref="FlightTime"/>: the flight time is fixed.</summary>
+        public bool FixesFlightTime => Fixed == Quantity.FlightTime;
+
+        /// <summary>True for <see cref="ApexHeight"/>: the apex height is fixed.</summary>
+        public bool FixesApexHeight => Fixed == Quantity.ApexHeight;
+
+        /// <summary>The fixed value: world units per second (speed), seconds (flight time) or world units (apex height); 0 for <see cref="MinimumSpeed"/>.</summary>
         public float Value { get; }
 
         /// <summary>For a fixed speed: true asks for the high arc (the later, steeper root), false for the low one. The planner tries the other arc when the one asked for is blocked or out of reach.</summary>
         public bool HighArc { get; }
 
-        /// <summary>True when the value is usable: finite and positive (and <see cref="Fixed"/> is a defined quantity).</summary>
+        /// <summary>True when the value is usable: finite and positive (or nothing is fixed).</summary>
         public bool IsValid =>
             Fixed == Quantity.None
             || ((Fixed == Quantity.Speed || Fixed == Quantity.FlightTime || Fixed == Quantity.ApexHeight) && FiniteMath.IsFinite(Value) && Value > 0f);

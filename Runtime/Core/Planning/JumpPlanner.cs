@@ -58,7 +58,7 @@ namespace Touchdown
             in PredictionSettings settings, ref TCaster caster, float tolerance = DefaultTolerance)
             where TCaster : ISegmentCaster
         {
-            if (settings.Validate() != SettingsProblem.None || !constraint.IsValid || !(tolerance >= MinTolerance && tolerance <= MaxTolerance))
+            if (settings.ValidateMotion() != SettingsProblem.None || !constraint.IsValid || !(tolerance >= MinTolerance && tolerance <= MaxTolerance))
                 return JumpPlan.Without(JumpPlanStatus.InvalidSettings);
             var still = new LaunchState(launch.Position, Vector2.Zero, launch.Gravity, launch.GravityScale, launch.LinearDamping);
             if (!still.IsValid || !FiniteMath.IsWithin(target, PredictionLimits.MaxCoordinate))

@@ -71,7 +71,7 @@ namespace Touchdown
             where THook : struct, IAccelerationHook
         {
             bool hasHook = typeof(THook) != typeof(NoExtraAcceleration);
-            if (settings.Validate() != SettingsProblem.None || (hasHook && settings.Model != MotionModel.FixedStep))
+            if (settings.ValidateMotion() != SettingsProblem.None || (hasHook && settings.Model != MotionModel.FixedStep))
                 return LandingResult.Without(LandingStatus.InvalidSettings, 0);
             if (!launch.IsValid)
                 return LandingResult.Without(LandingStatus.InvalidLaunch, 0);

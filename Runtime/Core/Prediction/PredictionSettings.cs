@@ -57,7 +57,7 @@ namespace Touchdown
         /// <summary>Gravity multiplier while moving with gravity or at rest along it (falling), in [0, 100]. Default 1.</summary>
         public float FallGravityMultiplier;
 
-        /// <summary>Bounce predictions only (<c>LandingSolver.PredictBounces</c>): contacts to find before stopping, in [1, 1000]. Default 3.</summary>
+        /// <summary>Bounce predictions only (<c>LandingSolver.PredictBounces</c>; a single prediction ignores it): contacts to find before stopping, in [1, 1000]. Default 3.</summary>
         public int MaxContacts;
 
         /// <summary>
@@ -113,9 +113,28 @@ namespace Touchdown
         /// <summary>True when <see cref="TerminalSpeed"/> caps the fall (finite and positive); 0 and +∞ mean no cap.</summary>
         internal bool HasTerminalSpeed => TerminalSpeed > 0f && !float.IsPositiveInfinity(TerminalSpeed);
 
-        /// <summary>Checks every field against the range its documentation gives.</summary>
+        /// <summary>
+        /// Checks every field against the range its documentation gives, the bounce fields last. <c>LandingSolver.Predict</c>
+        /// and <c>PlanJump</c> check all but the bounce fields, which only bounce predictions use.
+        /// </summary>
         /// <returns>The first problem found, or <see cref="SettingsProblem.None"/>.</returns>
         public SettingsProblem Validate()
+        {
+            SettingsProblem motion = ValidateMotion();
+            if (motion != SettingsProblem.None)
+                return motion;
+            if (MaxContacts < 1 || MaxContacts > BounceSettings.MaxContactsLimit)
+                return SettingsProblem.MaxContacts;
+            if (!FiniteMath.IsFinite(BounceThreshold) || BounceThreshold < 0f)
+                return SettingsProblem.BounceThreshold;
+            if (!BodyMaterial.IsValid)
+                return SettingsProblem.BodyMaterial;
+            return SettingsProblem.None;
+        }
+
+        /// <summary>Checks every field a single prediction uses (all but the bounce fields).</summary>
+        /// <returns>The first problem found, or <see cref="SettingsProblem.None"/>.</returns>
+        internal SettingsProblem ValidateMotion()
         {
             if (Model != MotionModel.FixedStep && Model != MotionModel.Analytic && Model != MotionModel.Paper)
                 return SettingsProblem.UnknownModel;
@@ -142,12 +161,6 @@ namespace Touchdown
             if (!InRange(RiseGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier)
                 || !InRange(FallGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier))
                 return SettingsProblem.GravityMultiplier;
-            if (MaxContacts < 1 || MaxContacts > BounceSettings.MaxContactsLimit)
-                return SettingsProblem.MaxContacts;
-            if (!FiniteMath.IsFinite(BounceThreshold) || BounceThreshold < 0f)
-                return SettingsProblem.BounceThreshold;
-            if (!BodyMaterial.IsValid)
-                return SettingsProblem.BodyMaterial;
             return SettingsProblem.None;
         }
 

@@ -77,20 +77,18 @@ namespace Touchdown.Tests
             Assert.That(restitution, Is.EqualTo(0.7f));
         }
 
-        // Modes by their Unity 6 values (Average 0, Mean 1, Multiply 2, Minimum 3, Maximum 4); the enum is internal.
-        [TestCase(0, 4, 0.9f)]
-        [TestCase(3, 2, 0.1f)]
-        [TestCase(2, 1, 0.09f)]
-        [TestCase(0, 0, 0.5f)]
-        public void Combine_DifferentModes_UsesTheHigherPriority(int modeA, int modeB, float expected)
+        [Test]
+        public void Combine_DefaultMaterialAndObjectInitializer_MixAsTheConstructorDoes()
         {
-            var a = (MaterialCombine)modeA;
-            var b = (MaterialCombine)modeB;
-            var first = new SurfaceMaterial(0.9f, 0.9f) { FrictionCombine = a, BounceCombine = a };
-            var second = new SurfaceMaterial(0.1f, 0.1f) { FrictionCombine = b, BounceCombine = b };
-            SurfaceMaterial.Combine(first, second, out float friction, out float restitution);
-            Assert.That(friction, Is.EqualTo(expected).Within(1e-6f));
-            Assert.That(restitution, Is.EqualTo(expected).Within(1e-6f));
+            // A material built without the constructor (default, an object initializer, Unity deserialization) follows
+            // the same rule: √(f₁·f₂) and max(r₁, r₂), never an average.
+            var initialised = new SurfaceMaterial { Friction = 0.9f, Bounciness = 0.2f };
+            SurfaceMaterial.Combine(initialised, new SurfaceMaterial { Friction = 0.1f, Bounciness = 0.7f }, out float friction, out float restitution);
+            Assert.That(friction, Is.EqualTo(Math.Sqrt(0.9 * 0.1)).Within(1e-6));
+            Assert.That(restitution, Is.EqualTo(0.7f));
+            SurfaceMaterial.Combine(default, new SurfaceMaterial(0.5f, 0.3f), out friction, out restitution);
+            Assert.That(friction, Is.EqualTo(0f));
+            Assert.That(restitution, Is.EqualTo(0.3f));
         }
     }
 }

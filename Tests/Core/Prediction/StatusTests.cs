@@ -234,6 +234,27 @@ namespace Touchdown.Tests
         }
 
         [Test]
+        public void BounceFields_AreIgnoredByASinglePredictionAndCheckedByBounces()
+        {
+            var settings = PredictionSettings.Default;
+            settings.MaxContacts = 0;
+            var launch = new LaunchState(new Vector2(0f, 3f), Vector2.Zero, k_Down);
+
+            Assert.That(settings.Validate(), Is.EqualTo(SettingsProblem.MaxContacts));
+            Assert.That(Predict(launch, settings).Status, Is.EqualTo(LandingStatus.Landed), "a single prediction has no contacts to count");
+            var caster = new SegmentTestCaster(Flat());
+            var materials = new OneMaterial();
+            BounceResult bounces = LandingSolver.PredictBounces(launch, settings, ref caster, ref materials, new BounceContact[4]);
+            Assert.That(bounces.Status, Is.EqualTo(BounceStatus.InvalidSettings));
+            Assert.That(bounces.CastCount, Is.EqualTo(0));
+        }
+
+        struct OneMaterial : ISurfaceMaterials
+        {
+            public SurfaceMaterial GetMaterial(int surfaceId) => SurfaceMaterial.Default;
+        }
+
+        [Test]
         public void TerminalSpeed_ZeroAndInfinity_BothMeanNoCap()
         {
             // A long fall: with no cap the speed grows as g·t, which any finite cap would stop.
