@@ -16,7 +16,8 @@ namespace UnityTwin
     /// MonoBehaviour (114, any script) and PhysicsMaterial2D assets (62) referenced by guid. AudioListener (81) and the scene-wide
     /// settings documents are skipped; any other class, an unresolved reference or a MonoBehaviour key that is not a serialized
     /// field of its script is an <see cref="InvalidDataException"/> naming the file and line, so a test fails instead of running
-    /// a scene other than the one written.
+    /// a scene other than the one written. A script that implements <see cref="ISerializationCallbackReceiver"/> gets its
+    /// <see cref="ISerializationCallbackReceiver.OnAfterDeserialize"/> once its fields are filled, before the scene activates.
     /// </summary>
     public static class SceneLoader
     {
@@ -227,7 +228,9 @@ namespace UnityTwin
             throw Error(c.Source, d, "no MonoBehaviour named " + name + " (script " + path + ") in the given assemblies");
         }
 
-        // Every script key onto its serialized field, as Unity's serializer would: public or [SerializeField], not static.
+        // Every script key onto its serialized field, as Unity's serializer would: public or [SerializeField], not static. Then,
+        // as Unity does once it has written an object's fields (and before any Awake), the script's
+        // ISerializationCallbackReceiver.OnAfterDeserialize. Nested [Serializable] values get no callback here.
         static void Deserialize(Context c, UnityYaml.Document d)
         {
             object target = c.Objects[d.FileId];
@@ -236,6 +239,7 @@ namespace UnityTwin
                 if (!UnityYaml.IsMonoBehaviourHeader(e.Key))
                     SetField(c, d, target, e.Key, e.Value);
             }
+            (target as ISerializationCallbackReceiver)?.OnAfterDeserialize();
         }
 
         static void SetField(Context c, UnityYaml.Document d, object target, string key, UnityYaml.Node node)
