@@ -191,7 +191,7 @@ namespace Touchdown.Tests.Headless
 
             receiver.OnBeforeSerialize();
             Assert.That(SceneLoader.SerializedField(typeof(LandingPredictor), "m_SerializedVersion").GetValue(predictor), Is.EqualTo(1));
-            Assert.That((float)SceneLoader.SerializedField(typeof(LandingPredictor), "m_TimeStep").GetValue(predictor), Is.NaN);
+            Assert.That((float)SceneLoader.SerializedField(typeof(LandingPredictor), "m_TimeStep").GetValue(predictor), Is.EqualTo(float.NegativeInfinity));
             Assert.That((int)SceneLoader.SerializedField(typeof(LandingPredictor), "m_MaxSteps").GetValue(predictor), Is.Negative);
             receiver.OnAfterDeserialize();
             AssertSaved(predictor);
