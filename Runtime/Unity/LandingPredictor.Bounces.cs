@@ -39,9 +39,8 @@ namespace Touchdown
             var materials = new ColliderMaterials(m_Context);
             if (body == null)
             {
-                var nan = new NVector2(float.NaN, float.NaN);
-                var none = new PhysicsShapeCaster(null, ProbeShape2D.Ray(Vector2.zero));
-                return LandingSolver.PredictBounces(new LaunchState(nan, nan, nan), settings, ref none, ref materials, contacts);
+                LaunchState invalid = NoBodyLaunch(out PhysicsShapeCaster none);
+                return LandingSolver.PredictBounces(invalid, settings, ref none, ref materials, contacts);
             }
 
             Span<NVector2> path = PathBuffer(arc);
@@ -83,20 +82,15 @@ namespace Touchdown
             return result;
         }
 
-        // centre: where the body's centre of mass is now (its attached colliders are gathered there).
+        // centre: where the body's centre of mass is now (its attached colliders are gathered there). Every contact the sequence
+        // can write gets a slot in the context's contact record, so each keeps its collider however many hits come after it.
         BounceResult PredictBodyBounces(Rigidbody2D body, in LaunchState launch, Vector2 centre, in PredictionSettings settings,
             ref ColliderMaterials materials, Span<BounceContact> contacts, Span<NVector2> path, out int count)
         {
-            BeginCasts();
-            if (m_Settings.CastShape == CastShape.AttachedColliders)
-            {
-                var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(centre)), m_Context);
-                var motion = caster;
-                return LandingSolver.PredictBounces(launch, settings, ref caster, ref materials, ref motion, contacts, path, out count, out _);
-            }
-            var shape = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centre - body.position, body.rotation)), m_Context);
-            var shapeMotion = shape;
-            return LandingSolver.PredictBounces(launch, settings, ref shape, ref materials, ref shapeMotion, contacts, path, out count, out _);
+            MovingPlatformCaster<BodyProbeCaster> caster = BeginProbe(centre - body.position, body.rotation, centre);
+            m_Context.ReserveContacts(Math.Min(contacts.Length, settings.MaxContacts));
+            var motion = caster;
+            return LandingSolver.PredictBounces(launch, settings, ref caster, ref materials, ref motion, contacts, path, out count, out _);
         }
 
         /// <summary>The collider a contact of the latest <see cref="PredictBounces(Span{BounceContact}, int)"/> touched; null once later predictions have replaced it.</summary>
@@ -118,15 +112,25 @@ namespace Touchdown
             return new LandingPrediction(contact.Contact, GetContactCollider(contact), offset);
         }
 
-        // Settings (which reads the bounce threshold and the body's material) with the contacts asked for.
+        // The settings of a bounce sequence: the flight settings, the bounce fields and the contacts asked for.
         PredictionSettings BounceSettingsFor(int maxContacts)
         {
-            PredictionSettings settings = Settings;
+            PredictionSettings settings = WithBounceFields(FlightSettings(), Body);
             settings.MaxContacts = maxContacts;
             return settings;
         }
 
-        // The body's own material as Unity's physics uses it: its (first) collider's, else the Rigidbody2D's.
+        // The fields only a bounce sequence reads: Physics2D.bounceThreshold and the body's own material.
+        PredictionSettings WithBounceFields(PredictionSettings settings, Rigidbody2D body)
+        {
+            settings.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
+            settings.BodyMaterial = BodyMaterial(body);
+            return settings;
+        }
+
+        // The body's own material as Unity's physics uses it: that of its first enabled non-trigger collider, which is the
+        // collider's sharedMaterial, else the Rigidbody2D's (Collider2D.sharedMaterial), else the defaults (ColliderMaterials.Of).
+        // Without such a collider, the Rigidbody2D's.
         SurfaceMaterial BodyMaterial(Rigidbody2D body)
         {
             if (body == null)
@@ -137,7 +141,7 @@ namespace Touchdown
                 for (int i = 0; i < total && i < MaxAttachedColliders; i++)
                 {
                     Collider2D collider = m_Colliders[i];
-                    if (collider != null && collider.enabled && !collider.isTrigger && collider.sharedMaterial != null)
+                    if (collider != null && collider.enabled && !collider.isTrigger)
                         return ColliderMaterials.Of(collider);
                 }
             }

@@ -89,23 +89,19 @@ namespace Touchdown
                 // Once more on its own, so the surface log still maps the contact to its Collider2D and the arc can be drawn.
                 var flown = new LaunchState(launch.Position, plan.Velocity, launch.Gravity, launch.GravityScale, launch.LinearDamping);
                 var none = new NoExtraAcceleration();
-                landing = Run(flown, Settings, ref none, offset, rotation, centre, arc, out arcCount);
+                landing = Run(flown, FlightSettings(), ref none, offset, rotation, centre, arc, out arcCount);
             }
             jump = new PlannedJump(plan, landing);
             return jump.IsFound;
         }
 
+        // Cast as every prediction casts (BeginProbe), moving platforms included: the planner's predictions carry their query
+        // times, so the plan and the replay of its velocity in TryPlanJump meet the same touch.
         JumpPlan Plan(in LaunchState launch, NVector2 target, in JumpConstraint constraint, Vector2 centerOfMassOffset, float rotation, Vector2 currentCentre)
         {
-            PredictionSettings settings = Settings;
-            BeginCasts();
-            if (m_Settings.CastShape == CastShape.AttachedColliders)
-            {
-                var caster = new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre));
-                return JumpPlanner.Plan(launch, target, constraint, settings, ref caster);
-            }
-            var shapeCaster = new PhysicsShapeCaster(m_Context, PrimitiveShape(centerOfMassOffset, rotation));
-            return JumpPlanner.Plan(launch, target, constraint, settings, ref shapeCaster);
+            PredictionSettings settings = FlightSettings();
+            MovingPlatformCaster<BodyProbeCaster> caster = BeginProbe(centerOfMassOffset, rotation, currentCentre);
+            return JumpPlanner.Plan(launch, target, constraint, settings, ref caster);
         }
 
         // The body's position now: Rigidbody2D.position, or the transform's without a body.

@@ -82,30 +82,29 @@ namespace Touchdown
         /// that much thinner (their radius is their whole size in Box2D; only the sum decides the contact, and so the
         /// time-of-impact target matches). A ray is a point with no skin of its own.
         /// </summary>
-        public PredictionSettings Settings
+        public PredictionSettings Settings => WithBounceFields(FlightSettings(), Body);
+
+        // Settings without the bounce fields (the core's defaults stay there): what a landing prediction and a jump plan use, so
+        // a FixedUpdate prediction reads neither the body's colliders nor any material. The bounce path adds them (WithBounceFields).
+        PredictionSettings FlightSettings()
         {
-            get
-            {
-                PredictionSettings settings = PredictionSettings.Default;
-                settings.Model = m_Settings.Model;
-                Rigidbody2D body = Body;
-                settings.CollisionDetection = body != null && body.collisionDetectionMode == CollisionDetectionMode2D.Continuous
-                    ? CollisionDetection.Continuous
-                    : CollisionDetection.Discrete;
-                settings.FixedDeltaTime = Time.fixedDeltaTime;
-                settings.TimeStep = m_Settings.TimeStep;
-                settings.MaxSteps = m_Settings.MaxSteps;
-                settings.MaxTime = m_Settings.MaxTime;
-                settings.ContactOffset = (m_Settings.CastShape == CastShape.Ray ? 1f : 2f) * Physics2D.defaultContactOffset;
-                settings.MaxTranslationSpeed = Physics2D.maxTranslationSpeed;
-                settings.MaxGroundAngle = m_Settings.MaxGroundAngle;
-                settings.TerminalSpeed = m_Settings.TerminalSpeed; // 0 = none, in the component and in the core
-                settings.RiseGravityMultiplier = m_Settings.RiseGravityMultiplier;
-                settings.FallGravityMultiplier = m_Settings.FallGravityMultiplier;
-                settings.BounceThreshold = Rigidbody2DCompat.BounceThreshold();
-                settings.BodyMaterial = BodyMaterial(body);
-                return settings;
-            }
+            PredictionSettings settings = PredictionSettings.Default;
+            settings.Model = m_Settings.Model;
+            Rigidbody2D body = Body;
+            settings.CollisionDetection = body != null && body.collisionDetectionMode == CollisionDetectionMode2D.Continuous
+                ? CollisionDetection.Continuous
+                : CollisionDetection.Discrete;
+            settings.FixedDeltaTime = Time.fixedDeltaTime;
+            settings.TimeStep = m_Settings.TimeStep;
+            settings.MaxSteps = m_Settings.MaxSteps;
+            settings.MaxTime = m_Settings.MaxTime;
+            settings.ContactOffset = (m_Settings.CastShape == CastShape.Ray ? 1f : 2f) * Physics2D.defaultContactOffset;
+            settings.MaxTranslationSpeed = Physics2D.maxTranslationSpeed;
+            settings.MaxGroundAngle = m_Settings.MaxGroundAngle;
+            settings.TerminalSpeed = m_Settings.TerminalSpeed; // 0 = none, in the component and in the core
+            settings.RiseGravityMultiplier = m_Settings.RiseGravityMultiplier;
+            settings.FallGravityMultiplier = m_Settings.FallGravityMultiplier;
+            return settings;
         }
 
         /// <summary>What is wrong with <see cref="Settings"/> now (for inspectors and setup checks); <see cref="SettingsProblem.None"/> when valid.</summary>
@@ -150,7 +149,7 @@ namespace Touchdown
                 Vector2 centre = body.worldCenterOfMass;
                 Vector2 velocity = body.bodyType == RigidbodyType2D.Static ? Vector2.zero : body.GetLinearVelocity();
                 LaunchState launch = LaunchFor(body, centre, velocity, body.bodyType == RigidbodyType2D.Static);
-                PredictionSettings settings = Settings;
+                PredictionSettings settings = FlightSettings();
                 Vector3[] kept = KeptPathBuffer(settings);
                 prediction = Run(launch, settings, ref hook, centre - body.position, body.rotation, centre, kept, out m_LastPathCount);
             }
@@ -207,12 +206,12 @@ namespace Touchdown
                 Vector2 centre = body.worldCenterOfMass;
                 Vector2 offset = centre - body.position;
                 LaunchState launch = LaunchFor(body, launchPosition + offset, launchVelocity, false);
-                prediction = Run(launch, Settings, ref hook, offset, body.rotation, centre, arc, out arcCount);
+                prediction = Run(launch, FlightSettings(), ref hook, offset, body.rotation, centre, arc, out arcCount);
             }
             else
             {
                 var launch = new LaunchState(launchPosition.ToNumerics(), launchVelocity.ToNumerics(), Physics2D.gravity.ToNumerics());
-                prediction = Run(launch, Settings, ref hook, Vector2.zero, transform.eulerAngles.z, transform.position, arc, out arcCount);
+                prediction = Run(launch, FlightSettings(), ref hook, Vector2.zero, transform.eulerAngles.z, transform.position, arc, out arcCount);
             }
             return prediction.HasLanded;
         }
@@ -230,32 +229,38 @@ namespace Touchdown
         LandingPrediction Run<THook>(in LaunchState launch, in PredictionSettings settings, ref THook hook, Vector2 centerOfMassOffset,
             float rotation, Vector2 currentCentre, Vector3[] arc, out int arcCount) where THook : struct, IAccelerationHook
         {
-            BeginCasts();
+            MovingPlatformCaster<BodyProbeCaster> caster = BeginProbe(centerOfMassOffset, rotation, currentCentre);
             Span<NVector2> path = PathBuffer(arc);
-            LandingResult result;
-            int count;
-            bool truncated;
-            if (m_Settings.CastShape == CastShape.AttachedColliders)
-            {
-                var caster = new MovingPlatformCaster<PhysicsColliderCaster>(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre)), m_Context);
-                result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out count, out truncated);
-            }
-            else
-            {
-                var caster = new MovingPlatformCaster<PhysicsShapeCaster>(new PhysicsShapeCaster(m_Context, PrimitiveShape(centerOfMassOffset, rotation)), m_Context);
-                result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out count, out truncated);
-            }
+            LandingResult result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out int count, out bool truncated);
             arcCount = CopyArc(path, count, arc, centerOfMassOffset);
             return new LandingPrediction(result, m_Context.FindCollider(result.SurfaceId), centerOfMassOffset, truncated);
         }
 
-        // Without a body there is no launch state: the core's own validation turns a NaN launch into InvalidLaunch, casting nothing.
+        // The one place the probe setting picks what is cast, for predictions, bounce sequences and jump plans alike: the body's
+        // attached colliders (gathered at the current centre of mass) or the serialized primitive, wrapped so moving platforms
+        // are cast where they will be at each query's time. Opens the surface log (BeginCasts) first.
+        MovingPlatformCaster<BodyProbeCaster> BeginProbe(Vector2 centerOfMassOffset, float rotation, Vector2 currentCentre)
+        {
+            BeginCasts();
+            BodyProbeCaster probe = m_Settings.CastShape == CastShape.AttachedColliders
+                ? BodyProbeCaster.OfColliders(new PhysicsColliderCaster(m_Context, m_Shapes, GatherShapes(currentCentre)))
+                : BodyProbeCaster.OfPrimitive(new PhysicsShapeCaster(m_Context, PrimitiveShape(centerOfMassOffset, rotation)));
+            return new MovingPlatformCaster<BodyProbeCaster>(probe, m_Context);
+        }
+
+        // Without a body there is no launch state: a NaN launch, which the core's own validation turns into InvalidLaunch, and a
+        // caster over no physics scene, so nothing is cast. The landing and the bounce paths both start from it.
+        static LaunchState NoBodyLaunch(out PhysicsShapeCaster caster)
+        {
+            caster = new PhysicsShapeCaster(null, ProbeShape2D.Ray(Vector2.zero));
+            var nan = new NVector2(float.NaN, float.NaN);
+            return new LaunchState(nan, nan, nan);
+        }
+
         LandingPrediction Invalid()
         {
-            var nan = new NVector2(float.NaN, float.NaN);
-            var launch = new LaunchState(nan, nan, nan);
-            var caster = new PhysicsShapeCaster(null, ProbeShape2D.Ray(Vector2.zero));
-            return new LandingPrediction(LandingSolver.Predict(launch, Settings, ref caster), null, Vector2.zero, false);
+            LaunchState launch = NoBodyLaunch(out PhysicsShapeCaster caster);
+            return new LandingPrediction(LandingSolver.Predict(launch, FlightSettings(), ref caster), null, Vector2.zero, false);
         }
 
         void Record(in LandingPrediction prediction)

@@ -13,7 +13,8 @@ namespace Touchdown
 
         public ColliderMaterials(PhysicsCastContext context) => m_Context = context;
 
-        public SurfaceMaterial GetMaterial(int surfaceId) => Of(m_Context?.FindCollider(surfaceId));
+        // The bounce solver asks once per contact: the context records the contact's collider (GetContactCollider reads it back).
+        public SurfaceMaterial GetMaterial(int surfaceId) => Of(m_Context?.RecordContact(surfaceId));
 
         /// <summary>The material of <paramref name="collider"/> (default for null), as Unity 2022.3 and 6000.0.11 mix it (Mean / Maximum).</summary>
         public static SurfaceMaterial Of(Collider2D collider)

@@ -36,6 +36,12 @@ namespace Touchdown
         readonly Collider2D[] m_Overlaps;
         readonly Collider2D[] m_SurfaceLog = new Collider2D[SurfaceLogCapacity];
         int m_LoggedHits;
+        // The contact record: the surface id and collider of every contact of a bounce sequence, in order (ids increase), so a
+        // contact keeps its collider after the ring above has moved on. Sized for what the gizmo and the renderer draw; grows
+        // only when a caller asks for more contacts than ever before (ReserveContacts).
+        int[] m_ContactIds = new int[LandingPredictor.MaxDrawnBounces + 1];
+        Collider2D[] m_ContactColliders = new Collider2D[LandingPredictor.MaxDrawnBounces + 1];
+        int m_ContactCount;
         PhysicsScene2D m_Scene;
         ContactFilter2D m_Filter;
         Rigidbody2D m_IgnoredBody;
@@ -103,6 +109,8 @@ namespace Touchdown
             m_HasIgnoredHierarchy = ignoredHierarchy != null;
             m_BodyLayer = bodyLayer;
             m_LoggedHits = 0;
+            Array.Clear(m_ContactColliders, 0, m_ContactCount); // hold no references from an earlier prediction
+            m_ContactCount = 0;
             m_SeesStartOverlaps = Physics2D.queriesStartInColliders; // read, never written
             ResetMotion();
 
@@ -110,12 +118,51 @@ namespace Touchdown
 
         /// <summary>The collider behind a <see cref="CastHit.SurfaceId"/> reported since the last <see cref="Begin"/>.</summary>
         /// <param name="surfaceId">An id from a hit or a <see cref="LandingResult"/>.</param>
-        /// <returns>The collider, or null for 0, an unknown id or one older than the last <see cref="SurfaceLogCapacity"/> hits.</returns>
+        /// <returns>
+        /// The collider, or null for 0, an unknown id or one older than the last <see cref="SurfaceLogCapacity"/> hits that is
+        /// not a contact recorded by <see cref="RecordContact"/>.
+        /// </returns>
         public Collider2D FindCollider(int surfaceId)
         {
-            if (surfaceId <= 0 || surfaceId > m_LoggedHits || m_LoggedHits - surfaceId >= SurfaceLogCapacity)
+            if (surfaceId <= 0 || surfaceId > m_LoggedHits)
                 return null;
-            return m_SurfaceLog[(surfaceId - 1) % SurfaceLogCapacity];
+            if (m_LoggedHits - surfaceId < SurfaceLogCapacity)
+                return m_SurfaceLog[(surfaceId - 1) % SurfaceLogCapacity];
+            int index = Array.BinarySearch(m_ContactIds, 0, m_ContactCount, surfaceId);
+            return index >= 0 ? m_ContactColliders[index] : null;
+        }
+
+        /// <summary>
+        /// Makes room for <paramref name="contacts"/> contacts in the contact record (at most <see cref="BounceSettings.MaxContactsLimit"/>);
+        /// allocates only when more are asked for than ever before.
+        /// </summary>
+        /// <param name="contacts">Contacts the next bounce sequence can write.</param>
+        internal void ReserveContacts(int contacts)
+        {
+            int needed = Math.Min(contacts, BounceSettings.MaxContactsLimit);
+            if (needed <= m_ContactIds.Length)
+                return;
+            Array.Resize(ref m_ContactIds, needed);
+            Array.Resize(ref m_ContactColliders, needed);
+        }
+
+        /// <summary>
+        /// The collider of a contact's surface (as <see cref="FindCollider"/>), kept in the contact record until the next
+        /// <see cref="Begin"/>: what a bounce sequence calls once per contact, when it looks up the contact's material.
+        /// </summary>
+        /// <param name="surfaceId">The contact's surface id, later than any recorded before.</param>
+        /// <returns>The collider, or null.</returns>
+        internal Collider2D RecordContact(int surfaceId)
+        {
+            Collider2D collider = FindCollider(surfaceId);
+            bool later = m_ContactCount == 0 || surfaceId > m_ContactIds[m_ContactCount - 1];
+            if (collider != null && later && m_ContactCount < m_ContactIds.Length)
+            {
+                m_ContactIds[m_ContactCount] = surfaceId;
+                m_ContactColliders[m_ContactCount] = collider;
+                m_ContactCount++;
+            }
+            return collider;
         }
 
         /// <summary>Sweeps <paramref name="shape"/> along <paramref name="query"/> and keeps the earliest qualifying hit.</summary>
