@@ -5,10 +5,11 @@ namespace Touchdown.Editor
 {
     // The jump-plan preview of a selected LandingPredictor with Preview Jump on: plans from the body's position (the transform's
     // in Edit mode) to Preview Jump Target with the previewed constraint, through the same scene, probe and settings a script's
-    // TryPlanJump would use, and hands the plan to JumpPlanPainter. Selected only: a plan costs several predictions.
+    // TryPlanJump would use, and hands the plan to JumpPlanPainter. Selected only (or in the selection hierarchy, as the landing
+    // gizmo counts it): a plan costs several predictions.
     internal static class JumpPlanGizmo
     {
-        [DrawGizmo(GizmoType.Selected)]
+        [DrawGizmo(GizmoType.Selected | GizmoType.InSelectionHierarchy)]
         static void DrawJumpPlanGizmo(LandingPredictor predictor, GizmoType gizmoType)
         {
             if (!predictor.PreviewJump || !predictor.enabled || !predictor.gameObject.activeInHierarchy)

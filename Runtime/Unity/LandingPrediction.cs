@@ -25,13 +25,17 @@ namespace Touchdown
         public readonly bool PathTruncated;
 
         readonly Vector2 m_CenterOfMassOffset;
+        readonly int m_PlatformCasts;
 
-        internal LandingPrediction(in LandingResult result, Collider2D collider, Vector2 centerOfMassOffset, bool pathTruncated = false)
+        // platformCasts: the moving-platform sweeps the Unity layer added to the core's casts (PhysicsCastContext.MoverCasts).
+        internal LandingPrediction(in LandingResult result, Collider2D collider, Vector2 centerOfMassOffset, bool pathTruncated = false,
+            int platformCasts = 0)
         {
             Result = result;
             Collider = collider;
             m_CenterOfMassOffset = centerOfMassOffset;
             PathTruncated = pathTruncated;
+            m_PlatformCasts = platformCasts;
         }
 
         /// <summary>What happened; see <see cref="LandingStatus"/> and the status table in <c>Documentation~/landing-predictor.md</c>.</summary>
@@ -72,7 +76,13 @@ namespace Touchdown
         /// <summary>Ground, wall or ceiling (see <see cref="LandingPredictor.MaxGroundAngle"/>); <see cref="SurfaceKind.None"/> when nothing was hit.</summary>
         public SurfaceKind Surface => Result.Surface;
 
-        /// <summary>Sweeps the core asked for. Each is one Unity physics query, except with <see cref="CastShape.AttachedColliders"/>, where each is one query per collider.</summary>
-        public int CastCount => Result.CastCount;
+        /// <summary>
+        /// The sweeps this prediction cost: those the core asked for (<see cref="LandingResult.CastCount"/>) plus one per moving
+        /// platform (<see cref="PlatformMotion"/>, or a Kinematic Rigidbody2D moving by its velocity) swept in its own frame for
+        /// each of them. Each is one Unity cast query (a ray or shape cast), except with <see cref="CastShape.AttachedColliders"/>,
+        /// where each is one per collider. A sweep that starts touching a surface also asks <c>Collider2D.ClosestPoint</c>, which
+        /// is not counted here.
+        /// </summary>
+        public int CastCount => Result.CastCount + m_PlatformCasts;
     }
 }

@@ -246,7 +246,7 @@ namespace Touchdown
                 result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out count, out truncated);
             }
             arcCount = CopyArc(path, count, arc, centerOfMassOffset);
-            return new LandingPrediction(result, m_Context.FindCollider(result.SurfaceId), centerOfMassOffset, truncated);
+            return m_Context.Predicted(result, centerOfMassOffset, truncated);
         }
 
         // Without a body there is no launch state: the core's own validation turns a NaN launch into InvalidLaunch, casting nothing.

@@ -65,9 +65,23 @@ namespace Touchdown
 
         static readonly Vector2 k_DefaultPreviewLaunchVelocity = new Vector2(4f, 6f);
 
+        // The settings the last OnValidate left (not serialized): an inspector edit that changed none of the path's fields keeps LastPath.
+        PredictorSettings m_ValidatedSettings;
+        bool m_HasValidatedSettings;
+
         void Reset() => RestoreDefaults();
 
-        void OnValidate() => ClampSerializedValues();
+        // An inspector edit may have changed anything: the kept path is retired unless only fields that do not shape the path
+        // (update mode, imminent lead time, the Editor previews) differ from the last validated values.
+        void OnValidate()
+        {
+            PredictorSettings before = m_ValidatedSettings;
+            ClampSerializedValues();
+            if (!m_HasValidatedSettings || !SamePath(before, m_Settings))
+                ForgetLastPath();
+            m_ValidatedSettings = m_Settings;
+            m_HasValidatedSettings = true;
+        }
 
         void FixedUpdate()
         {
@@ -89,14 +103,38 @@ namespace Touchdown
             ForgetLastPath();
         }
 
-        // Inspector edits and script setters both end here: every value into its documented range, NaN to the default. A changed
-        // setting also retires the kept path, so nothing draws a path predicted with the old settings as current.
+        // Inspector edits and script setters both end here: every value into its documented range, NaN to the default (a
+        // non-finite preview vector too). Clamping alone keeps the kept path: a setting that shapes the path retires it itself
+        // (PathSettingChanged), so changing the update mode, the lead time or a preview does not make the renderer predict again.
         void ClampSerializedValues()
         {
             m_Settings.Validate();
             m_PreviewBounces = Math.Max(0, Math.Min(MaxDrawnBounces, m_PreviewBounces));
             m_PreviewJumpValue = PredictorSettings.Clamp(m_PreviewJumpValue, 0f, PredictionLimits.MaxSpeed, k_DefaultPreviewJumpValue);
+            if (!IsFinite(m_PreviewLaunchVelocity))
+                m_PreviewLaunchVelocity = k_DefaultPreviewLaunchVelocity;
+            if (!IsFinite(m_PreviewJumpTarget))
+                m_PreviewJumpTarget = k_DefaultPreviewJumpTarget;
+        }
+
+        // A setter of a field that shapes the path: clamp, then drop the kept path, another settings' answer now.
+        void PathSettingChanged()
+        {
+            ClampSerializedValues();
             ForgetLastPath();
         }
+
+        // Whether two settings predict the same path: all fields but UpdateMode and ImminentLeadTime, which only say when to
+        // predict and when to raise LandingImminent.
+        static bool SamePath(in PredictorSettings a, in PredictorSettings b) =>
+            a.Model == b.Model && a.TimeStep == b.TimeStep && a.MaxSteps == b.MaxSteps && a.MaxTime == b.MaxTime
+            && a.TerminalSpeed == b.TerminalSpeed && a.RiseGravityMultiplier == b.RiseGravityMultiplier
+            && a.FallGravityMultiplier == b.FallGravityMultiplier && a.GroundLayers.value == b.GroundLayers.value
+            && a.CastShape == b.CastShape && a.ProbeOffset == b.ProbeOffset && a.ProbeRadius == b.ProbeRadius
+            && a.ProbeSize == b.ProbeSize && a.CapsuleDirection == b.CapsuleDirection && a.MaxGroundAngle == b.MaxGroundAngle
+            && a.IncludeTriggers == b.IncludeTriggers && a.OneWayPlatforms == b.OneWayPlatforms;
+
+        static bool IsFinite(Vector2 v) =>
+            !float.IsNaN(v.x) && !float.IsInfinity(v.x) && !float.IsNaN(v.y) && !float.IsInfinity(v.y);
     }
 }

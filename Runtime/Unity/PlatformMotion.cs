@@ -17,30 +17,36 @@ namespace Touchdown
     {
         static readonly List<PlatformMotion> s_Active = new List<PlatformMotion>();
 
-        [SerializeField, Tooltip("Velocity of the platform while it is moved by script (world units per second). Used when its Rigidbody2D reports no velocity.")]
+        [SerializeField, Tooltip("Velocity of the platform while it is moved by script (world units per second). Used when its Rigidbody2D reports no velocity. A NaN or infinite component makes it zero.")]
         Vector2 m_Velocity;
 
         Rigidbody2D m_Body;
 
-        /// <summary>The declared velocity (world units per second); set it each time your script changes the platform's motion.</summary>
+        /// <summary>
+        /// The declared velocity (world units per second); set it each time your script changes the platform's motion. A value with
+        /// a NaN or infinite component is stored as zero (a still platform), so landing and bounce predictions agree on it.
+        /// </summary>
         public Vector2 Velocity
         {
             get => m_Velocity;
-            set => m_Velocity = value;
+            set => m_Velocity = Finite(value);
         }
 
-        /// <summary>The velocity predictions use: the Rigidbody2D's own when it has one, else <see cref="Velocity"/>.</summary>
+        /// <summary>
+        /// The velocity predictions use: the Rigidbody2D's own when it has a finite, non-zero one, else <see cref="Velocity"/>.
+        /// Always finite; zero means the platform is treated as still (cast where it is).
+        /// </summary>
         public Vector2 EffectiveVelocity
         {
             get
             {
                 if (m_Body != null && m_Body.bodyType != RigidbodyType2D.Static)
                 {
-                    Vector2 own = m_Body.GetLinearVelocity();
+                    Vector2 own = Finite(m_Body.GetLinearVelocity());
                     if (own != Vector2.zero)
                         return own;
                 }
-                return m_Velocity;
+                return Finite(m_Velocity); // a serialized value set around OnValidate (a script in the Editor) is checked here too
             }
         }
 
@@ -54,5 +60,11 @@ namespace Touchdown
         }
 
         void OnDisable() => s_Active.Remove(this);
+
+        void OnValidate() => m_Velocity = Finite(m_Velocity);
+
+        // A velocity with a NaN or infinite component becomes zero: a platform that cannot be followed is cast where it is.
+        static Vector2 Finite(Vector2 velocity) =>
+            float.IsNaN(velocity.x) || float.IsInfinity(velocity.x) || float.IsNaN(velocity.y) || float.IsInfinity(velocity.y) ? Vector2.zero : velocity;
     }
 }

@@ -53,6 +53,9 @@ namespace Touchdown.Tests
             predictor.ImminentLeadTime = 1f;
             predictor.PreviewLaunchVelocity = new Vector2(-1f, -1f);
             predictor.PreviewBounces = 3;
+            predictor.PreviewJump = true;
+            predictor.PreviewJumpTarget = new Vector2(-7f, 2f);
+            predictor.PreviewJumpConstraint = JumpConstraint.Speed(5f, true);
 
             predictor.RestoreDefaults();
 
@@ -75,6 +78,10 @@ namespace Touchdown.Tests
             Assert.That(predictor.ImminentLeadTime, Is.EqualTo(fresh.ImminentLeadTime));
             Assert.That(predictor.PreviewLaunchVelocity, Is.EqualTo(fresh.PreviewLaunchVelocity));
             Assert.That(predictor.PreviewBounces, Is.EqualTo(fresh.PreviewBounces));
+            Assert.That(predictor.PreviewJump, Is.EqualTo(fresh.PreviewJump));
+            Assert.That(predictor.PreviewJumpTarget, Is.EqualTo(fresh.PreviewJumpTarget));
+            Assert.That(predictor.PreviewJumpConstraint.Value, Is.EqualTo(fresh.PreviewJumpConstraint.Value));
+            Assert.That(predictor.PreviewJumpConstraint.HighArc, Is.EqualTo(fresh.PreviewJumpConstraint.HighArc));
         }
 
         [Test]

@@ -10,13 +10,17 @@ namespace UnityTwin
         /// <summary>Physics queries run since the last <see cref="Reset"/>.</summary>
         public static int Queries { get; internal set; }
 
+        /// <summary>Of <see cref="Queries"/>, the casts: rays and shape casts (not overlaps nor closest points).</summary>
+        public static int Casts { get; internal set; }
+
         /// <summary><c>Physics2D.SyncTransforms</c> calls since the last <see cref="Reset"/>.</summary>
         public static int SyncTransforms { get; internal set; }
 
-        /// <summary>Sets both counters to 0.</summary>
+        /// <summary>Sets every counter to 0.</summary>
         public static void Reset()
         {
             Queries = 0;
+            Casts = 0;
             SyncTransforms = 0;
         }
     }

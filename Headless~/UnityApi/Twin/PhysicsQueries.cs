@@ -30,6 +30,7 @@ namespace UnityTwin
             if (results == null || results.Length == 0)
                 return 0;
             BeforeQuery();
+            PhysicsCallCounter.Casts++;
             Vector2 dir = direction.normalized;
             float length = Clamp(distance);
             int found = 0;
@@ -59,6 +60,7 @@ namespace UnityTwin
             if (results == null || results.Length == 0)
                 return 0;
             BeforeQuery();
+            PhysicsCallCounter.Casts++;
             Vector2 dir = direction.normalized;
             float length = Clamp(distance);
             Vector2 translation = dir * length;

@@ -36,8 +36,12 @@ namespace UnityTwin
 
         internal static void ParentChanged(Transform transform) => PhysicsBridge.HierarchyChanged(transform);
 
-        internal static PhysicsScene2D PhysicsSceneOf(Scene scene) =>
-            scene.m_Handle == ActiveScene.m_Handle && !PhysicsSceneInvalid ? Physics2D.defaultPhysicsScene : default;
+        internal static PhysicsScene2D PhysicsSceneOf(Scene scene)
+        {
+            if (OtherPhysicsScene.Owns(scene))
+                return OtherPhysicsScene.Physics;
+            return scene.m_Handle == ActiveScene.m_Handle && !PhysicsSceneInvalid ? Physics2D.defaultPhysicsScene : default;
+        }
 
         internal static void ScheduleDestroy(Object obj)
         {
@@ -55,6 +59,7 @@ namespace UnityTwin
         /// <summary>Destroys every GameObject immediately (between tests).</summary>
         internal static void Clear()
         {
+            OtherPhysicsScene.Clear();
             s_PendingDestroy.Clear();
             for (int i = s_Objects.Count - 1; i >= 0; i--)
             {

@@ -30,7 +30,7 @@ namespace UnityEngine
                 UnityTwin.PhysicsBridge.LayerChanged(this);
             }
         }
-        public SceneManagement.Scene scene => m_Destroyed ? default : UnityTwin.SceneGraph.ActiveScene;
+        public SceneManagement.Scene scene => m_Destroyed ? default : UnityTwin.OtherPhysicsScene.SceneOf(this);
         public T AddComponent<T>() where T : Component => (T)AddComponent(typeof(T));
 
         internal Component AddComponent(Type type)

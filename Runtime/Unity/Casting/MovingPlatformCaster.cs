@@ -6,7 +6,8 @@ namespace Touchdown
     /// Wraps a Physics2D caster so moving platforms (<see cref="PlatformMotion"/>, and Kinematic Rigidbody2D bodies moving by
     /// their velocity) are cast where they will be: a static sweep skips them, then each mover is swept in its own frame, the
     /// segment shifted by −u·t (exact for a constant velocity u, as for the core's <see cref="MovingTerrainCaster{TStatic}"/>),
-    /// and the earliest hit wins. Conservative sweeps grow by |u|·Δt and report fraction 0. Rotation is not followed.
+    /// and the earliest hit wins. Conservative sweeps grow by |u|·Δt and report fraction 0. Rotation is not followed. Each mover
+    /// sweep is one more inner cast than the core asked for; the context counts them (<see cref="PhysicsCastContext.MoverCasts"/>).
     /// </summary>
     /// <typeparam name="TInner">The Physics2D caster over the same <see cref="PhysicsCastContext"/>.</typeparam>
     internal struct MovingPlatformCaster<TInner> : ISegmentCaster, ISurfaceMotion
@@ -67,6 +68,7 @@ namespace Touchdown
             Vector2 start = query.Start - u * t0, end = query.End - u * t1;
             float inflation = query.Conservative ? query.Inflation + u.Length() * System.Math.Abs(t1 - t0) * 1.0001f + 1e-6f : query.Inflation;
             m_Context.SweepOnly(index);
+            m_Context.CountMoverCast();
             if (!m_Inner.Cast(new SweepQuery(start, end, inflation, query.Conservative, t0, t1), out CastHit local))
             {
                 hit = default;
