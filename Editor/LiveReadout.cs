@@ -14,8 +14,8 @@ namespace Touchdown.Editor
         static readonly GUIContent s_Point = new GUIContent("Point", "Contact point on the surface (world units).");
         static readonly GUIContent s_Normal = new GUIContent("Normal", "Surface normal at the contact, pointing toward the body.");
         static readonly GUIContent s_Surface = new GUIContent("Surface", "Ground, wall or ceiling, judged by Max Ground Angle.");
-        static readonly GUIContent s_Step = new GUIContent("Step", "The fixed step (1-based) whose motion reaches the contact.");
-        static readonly GUIContent s_Casts = new GUIContent("Casts Used", "Sweeps the prediction asked for (its cost inside Unity physics).");
+        static readonly GUIContent s_Step = new GUIContent("Step", "The physics step (1-based, from the predicted state) during which Unity registers the contact: OnCollisionEnter2D comes for it.");
+        static readonly GUIContent s_Casts = new GUIContent("Casts Used", "Sweeps the prediction cost, moving-platform sweeps included (its cost inside Unity physics).");
         static readonly GUIContent s_Collider = new GUIContent("Collider", "The collider that will be touched.");
         static readonly GUIContent s_PathPoints = new GUIContent("Path Points", "Points of LastPath, the kept path the gizmo and the arc renderer draw.");
         static readonly GUIContent s_PathTruncated = new GUIContent("Path Cut Short", "The flight needed more than LandingPredictor.MaxPathPoints points: LastPath holds the first ones.");

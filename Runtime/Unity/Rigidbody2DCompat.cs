@@ -6,7 +6,8 @@ namespace Touchdown
     /// The one place where Unity versions differ for the package: Rigidbody2D's linear velocity and damping were renamed in
     /// Unity 6000.0.11 (<c>velocity</c> → <c>linearVelocity</c>, <c>drag</c> → <c>linearDamping</c>; the old names are obsolete there,
     /// and every earlier version has only the old names). <c>UNITY_6000_0_OR_NEWER</c> cannot tell 6000.0.0–6000.0.10 apart, so the asmdef defines
-    /// <c>TOUCHDOWN_LINEAR_VELOCITY</c> through <c>versionDefines</c> for Unity ≥ 6000.0.11. Samples and tests use these too.
+    /// <c>TOUCHDOWN_LINEAR_VELOCITY</c> through <c>versionDefines</c> for Unity ≥ 6000.0.11. The package's Editor code and tests use
+    /// these too (internals are visible to them); the Landing Legs sample has its own (BodyVelocity).
     /// </summary>
     internal static class Rigidbody2DCompat
     {
