@@ -6,7 +6,7 @@ namespace Touchdown
     // (they are cast in their own frames instead); a mover sweep sees only that mover's colliders.
     internal sealed partial class PhysicsCastContext
     {
-        /// <summary>Most movers one prediction follows; later ones are cast where they are.</summary>
+        /// <summary>Most movers one prediction follows (the nearest to the body); farther ones are cast where they are.</summary>
         public const int MaxMovers = 8;
 
         readonly Transform[] m_MoverRoots = new Transform[MaxMovers];
