@@ -233,7 +233,7 @@ namespace Touchdown
             Span<NVector2> path = PathBuffer(arc);
             LandingResult result = LandingSolver.Predict(launch, settings, ref caster, ref hook, path, out int count, out bool truncated);
             arcCount = CopyArc(path, count, arc, centerOfMassOffset);
-            return new LandingPrediction(result, m_Context.FindCollider(result.SurfaceId), centerOfMassOffset, truncated);
+            return m_Context.Predicted(result, centerOfMassOffset, truncated);
         }
 
         // The one place the probe setting picks what is cast, for predictions, bounce sequences and jump plans alike: the body's
