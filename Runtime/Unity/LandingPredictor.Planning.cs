@@ -13,7 +13,7 @@ namespace Touchdown
         public bool PreviewJump { get => m_PreviewJump; set => m_PreviewJump = value; }
 
         /// <summary>The previewed jump's target relative to the body's position (world units); Editor gizmo only.</summary>
-        public Vector2 PreviewJumpTarget { get => m_PreviewJumpTarget; set => m_PreviewJumpTarget = value; }
+        public Vector2 PreviewJumpTarget { get => m_PreviewJumpTarget; set { if (IsFinite(value)) m_PreviewJumpTarget = value; } }
 
         /// <summary>The constraint of the previewed jump, from its serialized quantity, value and arc; Editor gizmo only.</summary>
         public JumpConstraint PreviewJumpConstraint

@@ -60,10 +60,13 @@ namespace Touchdown
         }
 
         /// <summary>Approach speed above which contacts bounce (world units per second; Unity's default 1).</summary>
-        /// <returns>Physics2D.bounceThreshold (Unity ≥ 6000.0.11) or Physics2D.velocityThreshold.</returns>
+        /// <returns>
+        /// Physics2D.bounceThreshold in Unity 6 (every 6000.0 release has it and makes velocityThreshold an error, unlike
+        /// linearVelocity, which came with 6000.0.11), Physics2D.velocityThreshold in 2022.3.
+        /// </returns>
         internal static float BounceThreshold()
         {
-#if TOUCHDOWN_LINEAR_VELOCITY
+#if UNITY_6000_0_OR_NEWER
             return Physics2D.bounceThreshold;
 #else
             return Physics2D.velocityThreshold;

@@ -3,7 +3,7 @@ using System;
 namespace UnityEngine
 {
     // Scripting Reference: Physics2D, the bounce threshold. velocityThreshold was renamed bounceThreshold in Unity 6
-    // (6000.0.11f1 marks the old name obsolete as an error); 2022.3 has only velocityThreshold.
+    // (from 6000.0.0f1 the old name is obsolete as an error, per UnityCsReference); 2022.3 has only velocityThreshold.
     // Twin: the value (default 1 m/s) is Box2D 2.4.1's restitution threshold, given to every fixture before each step.
     public partial class Physics2D
     {
