@@ -72,7 +72,7 @@ namespace Touchdown.Benchmarks
             writer.WriteLine();
             writer.WriteLine("Case sets of the accuracy mode and the jump sets of the duration scaling; flight = engine-truth landing time.");
             writer.WriteLine("Ghost / FixedStep = total casts of the ghost loop over total casts of the fixed-step model; the per-flight ratios");
-            writer.WriteLine("compare the same launch (both give identical landings; see the accuracy mode).");
+            writer.WriteLine("compare the same launch (both land in the same step; see the accuracy mode).");
             writer.WriteLine();
             table.Write(writer);
         }
