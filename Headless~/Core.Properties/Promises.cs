@@ -32,7 +32,7 @@ namespace Touchdown.Properties
             Ensure((s.Validate() == SettingsProblem.None) == settingsValid, "Validate() agrees with the documented ranges", r, (int)s.Validate());
             Ensure(q.Launch.IsValid == DocumentedRules.LaunchValid(q.Launch), "LaunchState.IsValid agrees with the documented ranges", r);
 
-            LandingStatus rejected = !settingsValid || (q.UseHook && s.Model != MotionModel.FixedStep) ? LandingStatus.InvalidSettings
+            LandingStatus rejected = !DocumentedRules.MotionValid(s) || (q.UseHook && s.Model != MotionModel.FixedStep) ? LandingStatus.InvalidSettings
                 : !DocumentedRules.LaunchValid(q.Launch) ? LandingStatus.InvalidLaunch
                 : q.Caster == CasterChoice.Unsupported ? LandingStatus.UnsupportedProbe
                 : DocumentedRules.Stationary(q.Launch, s, q.UseHook) ? LandingStatus.Stationary

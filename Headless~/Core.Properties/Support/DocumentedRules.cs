@@ -10,10 +10,15 @@ namespace Touchdown.Properties
     /// </summary>
     public static class DocumentedRules
     {
-        /// <summary>True when every settings field lies in its documented range (NaN never does).</summary>
+        /// <summary>True when every settings field lies in its documented range (NaN never does): what Validate() accepts.</summary>
+        /// <param name="s">The settings.</param>
+        /// <returns>Whether the settings are valid.</returns>
+        public static bool SettingsValid(in PredictionSettings s) => MotionValid(s) && BounceValid(s);
+
+        /// <summary>True when every field a single prediction uses (all but the bounce fields) lies in its documented range.</summary>
         /// <param name="s">The settings.</param>
         /// <returns>Whether a prediction may proceed past validation.</returns>
-        public static bool SettingsValid(in PredictionSettings s) =>
+        public static bool MotionValid(in PredictionSettings s) =>
             (s.Model == MotionModel.FixedStep || s.Model == MotionModel.Analytic || s.Model == MotionModel.Paper)
             && Within(s.FixedDeltaTime, PredictionLimits.MinTimeStep, PredictionLimits.MaxTimeStep)
             && Within(s.TimeStep, PredictionLimits.MinTimeStep, PredictionLimits.MaxTimeStep)
@@ -25,8 +30,13 @@ namespace Touchdown.Properties
             && Within(s.RefinementTolerance, PredictionLimits.MinRefinementTolerance, PredictionLimits.MaxRefinementTolerance)
             && s.TerminalSpeed >= 0f // 0 and +∞: no cap
             && Within(s.RiseGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier)
-            && Within(s.FallGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier)
-            && s.MaxContacts >= 1 && s.MaxContacts <= 1000
+            && Within(s.FallGravityMultiplier, 0f, PredictionLimits.MaxGravityMultiplier);
+
+        /// <summary>True when the bounce fields (used only by bounce predictions) lie in their documented ranges.</summary>
+        /// <param name="s">The settings.</param>
+        /// <returns>Whether a bounce prediction may proceed past validation.</returns>
+        public static bool BounceValid(in PredictionSettings s) =>
+            s.MaxContacts >= 1 && s.MaxContacts <= 1000
             && s.BounceThreshold >= 0f && !float.IsInfinity(s.BounceThreshold)
             && s.BodyMaterial.Friction >= 0f && !float.IsInfinity(s.BodyMaterial.Friction)
             && s.BodyMaterial.Bounciness >= 0f && !float.IsInfinity(s.BodyMaterial.Bounciness);

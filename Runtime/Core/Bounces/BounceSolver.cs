@@ -20,7 +20,7 @@ namespace Touchdown
         /// <typeparam name="TMaterials">The surface material lookup; structs are used in place, never boxed.</typeparam>
         /// <param name="launch">The state at the start of the sequence.</param>
         /// <param name="settings">Model, step and limits of every flight; <see cref="PredictionSettings.MaxTime"/> and <see cref="PredictionSettings.MaxSteps"/> bound the whole sequence.</param>
-        /// <param name="bounce">How many contacts, the bounce threshold and the body's material.</param>
+        /// <param name="bounce">How many contacts, the bounce threshold and the body's material (the bounce fields of <paramref name="settings"/> are not read).</param>
         /// <param name="caster">Sweeps the probe against the world.</param>
         /// <param name="materials">The material of each surface, by the caster's surface id.</param>
         /// <param name="contacts">Caller-owned buffer; contacts are written from index 0.</param>
@@ -44,7 +44,7 @@ namespace Touchdown
         /// <typeparam name="TMotion">The surface velocity lookup (for example a copy of a <see cref="MovingTerrainCaster{TStatic}"/>).</typeparam>
         /// <param name="launch">The state at the start of the sequence.</param>
         /// <param name="settings">Model, step and limits of every flight; they bound the whole sequence.</param>
-        /// <param name="bounce">How many contacts, the bounce threshold and the body's material.</param>
+        /// <param name="bounce">How many contacts, the bounce threshold and the body's material (the bounce fields of <paramref name="settings"/> are not read).</param>
         /// <param name="caster">Sweeps the probe against the world (queries carry times from the start of the sequence).</param>
         /// <param name="materials">The material of each surface, by the caster's surface id.</param>
         /// <param name="motion">The velocity of each surface at a contact.</param>
@@ -68,7 +68,7 @@ namespace Touchdown
         /// <typeparam name="TMotion">The surface velocity lookup (<see cref="StaticSurfaces"/> for a world that does not move).</typeparam>
         /// <param name="launch">The state at the start of the sequence.</param>
         /// <param name="settings">Model, step and limits of every flight; they bound the whole sequence.</param>
-        /// <param name="bounce">How many contacts, the bounce threshold and the body's material.</param>
+        /// <param name="bounce">How many contacts, the bounce threshold and the body's material (the bounce fields of <paramref name="settings"/> are not read).</param>
         /// <param name="caster">Sweeps the probe against the world (queries carry times from the start of the sequence).</param>
         /// <param name="materials">The material of each surface, by the caster's surface id.</param>
         /// <param name="motion">The velocity of each surface at a contact.</param>
@@ -87,7 +87,7 @@ namespace Touchdown
         {
             pathCount = 0;
             pathTruncated = false;
-            if (settings.Validate() != SettingsProblem.None || bounce.Validate() != BounceProblem.None)
+            if (settings.ValidateMotion() != SettingsProblem.None || bounce.Validate() != BounceProblem.None)
                 return new BounceResult(BounceStatus.InvalidSettings, 0, false, 0, 0f);
 
             bool fixedStep = settings.Model == MotionModel.FixedStep;

@@ -123,13 +123,13 @@ namespace Touchdown
             SettingsProblem motion = ValidateMotion();
             if (motion != SettingsProblem.None)
                 return motion;
-            if (MaxContacts < 1 || MaxContacts > BounceSettings.MaxContactsLimit)
-                return SettingsProblem.MaxContacts;
-            if (!FiniteMath.IsFinite(BounceThreshold) || BounceThreshold < 0f)
-                return SettingsProblem.BounceThreshold;
-            if (!BodyMaterial.IsValid)
-                return SettingsProblem.BodyMaterial;
-            return SettingsProblem.None;
+            switch (BounceSettings.From(this).Validate())
+            {
+                case BounceProblem.MaxContacts: return SettingsProblem.MaxContacts;
+                case BounceProblem.BounceThreshold: return SettingsProblem.BounceThreshold;
+                case BounceProblem.BodyMaterial: return SettingsProblem.BodyMaterial;
+                default: return SettingsProblem.None;
+            }
         }
 
         /// <summary>Checks every field a single prediction uses (all but the bounce fields).</summary>
