@@ -49,6 +49,9 @@ namespace Touchdown
         public int Casts;
         public int RefinementBudget;
 
+        /// <summary>Whether a conservative hit may guess the contact segment from its plane (<see cref="BlockSearch"/>); off inside a span a guess skipped.</summary>
+        public bool Guessing;
+
         /// <summary><paramref name="setup"/> over the samples <paramref name="positions"/>.</summary>
         public static SearchBlock Over(in SearchBlock setup, ReadOnlySpan<Vector2> positions)
         {
@@ -130,6 +133,25 @@ namespace Touchdown
                 // Nothing lies within the inflated sweep before the chord parameter the conservative hit reports, so every
                 // segment wholly covered by chord parameters below it is clear: resume at the first one that may touch.
                 int first = FirstReachable(ref block, lo, hi, reach.Fraction);
+                if (GuessContact(ref block, first, hi, reach, inflation, out int guess))
+                {
+                    // Segments first..guess−1 (one span, cast conservatively, or nothing), then the guessed segment exactly,
+                    // then the rest: in path order, so the earliest contact still wins whatever the guess. The span before the
+                    // guess is searched without guesses: a contact there means the plane misled (a surface moving towards
+                    // the body, or one curving up to meet it), and guessing again from such planes only adds casts.
+                    if (guess > first)
+                    {
+                        bool guessing = block.Guessing;
+                        block.Guessing = false;
+                        bool earlier = FirstHit(ref caster, ref block, first, guess, true, out segment, out hit, out hitTime);
+                        block.Guessing = guessing;
+                        if (earlier)
+                            return true;
+                    }
+                    if (FirstHit(ref caster, ref block, guess, guess + 1, true, out segment, out hit, out hitTime))
+                        return true;
+                    return guess + 1 < hi && FirstHit(ref caster, ref block, guess + 1, hi, true, out segment, out hit, out hitTime);
+                }
                 if (first > lo)
                     return FirstHit(ref caster, ref block, first, hi, false, out segment, out hit, out hitTime);
             }
@@ -181,6 +203,39 @@ namespace Touchdown
                 // the start parameter of segment j is the end of segment j − 1 (or 0), already below
             }
             return hi - 1;
+        }
+
+        /// <summary>
+        /// The segment of first..hi−1 on which the path most likely reaches the surface a conservative hit found, from the plane
+        /// of that hit: where the inflated probe touched, its centre <see cref="CastHit.CenterOfMass"/> stood <c>inflation</c>
+        /// farther out along the hit's normal than the probe with only the skin would when touching the same plane, so the
+        /// path reaches that plane at the first sample x with (x − centre)·n ≤ skin − inflation; the guess is the segment
+        /// ending there. A guess only orders the casts (<see cref="FirstHit"/> still proves every earlier segment clear
+        /// before it accepts one), so a curved or tilted surface costs casts, never the answer. False when the hit carries
+        /// no usable plane (a hit at the span's start: the inflated probe overlapped from the outset, or a moving-terrain caster
+        /// answered 0), when no sample of the span reaches it, or when the span is too short to gain from a guess.
+        /// </summary>
+        static bool GuessContact(ref SearchBlock block, int first, int hi, in CastHit reach, float inflation, out int guess)
+        {
+            guess = -1;
+            if (!block.Guessing || hi - first < 3 || reach.StartedInside || !(reach.Fraction > k_SkipMargin))
+                return false; // a hit at the start (an inflated probe already overlapping, a moving caster's 0) carries no plane
+            Vector2 normal = reach.Normal;
+            float lengthSquared = normal.X * normal.X + normal.Y * normal.Y;
+            if (!(lengthSquared > 0.25f && lengthSquared < 4f) || !(reach.CenterOfMass.X - reach.CenterOfMass.X == 0f && reach.CenterOfMass.Y - reach.CenterOfMass.Y == 0f))
+                return false;
+            float threshold = (block.Skin - inflation) * (float)Math.Sqrt(lengthSquared);
+            ReadOnlySpan<Vector2> points = block.Positions;
+            Vector2 centre = reach.CenterOfMass;
+            for (int k = first + 1; k <= hi; k++)
+            {
+                if (Vector2.Dot(points[k] - centre, normal) <= threshold)
+                {
+                    guess = k - 1;
+                    return true;
+                }
+            }
+            return false;
         }
 
         /// <summary>Casts segment k → k+1 exactly, or refines it against the curve.</summary>

@@ -60,6 +60,23 @@ namespace Touchdown
         internal static bool DiscEntry(Vector2 c, float radius, Span<Vector2> core, int coreCount, Vector2 d, float maxT, out float t) =>
             Entry(c + core[0], coreCount == 1 ? c + core[0] : c + core[1], radius, d, maxT, out t);
 
+        /// <summary>
+        /// Contact features of a bounding disc centred at <paramref name="c"/> entered at fraction <paramref name="t"/> by a probe
+        /// with a two-point core (<paramref name="core0"/>, <paramref name="core1"/>, relative to its centre): the point is the
+        /// disc's centre, the normal points from it to the nearest point of the core there, so it faces the probe as the
+        /// surface under the disc does.
+        /// </summary>
+        internal static void DiscFeatures(Vector2 c, Vector2 core0, Vector2 core1, float t, Vector2 d, out Vector2 point, out Vector2 normal)
+        {
+            Vector2 from = t * d + core0, e = core1 - core0;
+            float ee = Vector2.Dot(e, e);
+            Vector2 nearest = ee > 0f ? from + Math.Clamp(Vector2.Dot(c - from, e) / ee, 0f, 1f) * e : from;
+            Vector2 away = nearest - c;
+            float length = away.Length();
+            point = c;
+            normal = length > 0f ? away / length : new Vector2(0f, 1f);
+        }
+
         /// <summary>The conservative hit of an entry at t: the nearest point of segment ab to the probe centre t·d.</summary>
         internal static void Features(Vector2 a, Vector2 b, float t, Vector2 d, out Vector2 point, out Vector2 normal)
         {

@@ -214,7 +214,9 @@ namespace Touchdown
                 return false;
 
             Vector2 centroid = start + bestT * d;
-            if (bestFromBound)
+            if (bestFromBound && coreCount == 2)
+                CapsuleBound.DiscFeatures(boundA, core[0], core[1], bestT, d, out bestPoint, out bestNormal); // a disc: segments take a 1-point core
+            else if (bestFromBound)
                 CapsuleBound.Features(boundA, boundB, bestT, d, out bestPoint, out bestNormal);
             Vector2 contact = start + bestPoint;
             if (!IsFinite(centroid) || !IsFinite(contact) || !IsFinite(bestNormal))
