@@ -28,6 +28,9 @@ namespace Touchdown
         /// <summary>Steps taken so far.</summary>
         public int StepCount;
 
+        /// <summary>Set when a step scaled the velocity to the translation cap (<see cref="PredictionSettings.MaxTranslationSpeed"/>); cleared by the caller.</summary>
+        public bool Clamped;
+
         readonly ControllerGravity m_Gravity;
         readonly Vector2 m_RiseAcceleration;
         readonly Vector2 m_FallAcceleration;
@@ -35,6 +38,9 @@ namespace Touchdown
         readonly float m_Step;
         readonly float m_DampingFactor;
         readonly float m_MaxSpeed;
+        readonly bool m_Plain;
+        readonly double m_MaxAcceleration;
+        readonly double m_MaxAccelerationL1;
 
         /// <summary>Starts at the launch state.</summary>
         /// <param name="launch">Position, velocity, gravity, gravityScale and damping.</param>
@@ -51,7 +57,47 @@ namespace Touchdown
             m_Step = settings.FixedDeltaTime;
             m_DampingFactor = 1f / (1f + settings.FixedDeltaTime * launch.LinearDamping); // Box2D multiplies by this reciprocal
             m_MaxSpeed = settings.MaxTranslationSpeed;
+            Clamped = false;
+            m_Plain = m_DampingFactor == 1f && !m_HasTerminalSpeed && m_Gravity.RiseMultiplier >= 0f && m_Gravity.FallMultiplier >= 0f;
+            m_MaxAcceleration = System.Math.Max(Length(m_RiseAcceleration), Length(m_FallAcceleration));
+            m_MaxAccelerationL1 = System.Math.Max(LengthL1(m_RiseAcceleration), LengthL1(m_FallAcceleration));
         }
+
+        /// <summary>
+        /// Whether every step is v ← v + h·a, x ← x + h·v with a the rise or fall acceleration alone: no damping, no
+        /// terminal speed, multipliers that never turn the acceleration against gravity (so the speed along gravity only
+        /// grows, and |v| over a run of steps is largest at one of its ends). The caller adds: no hook, no cap reached.
+        /// </summary>
+        public bool HasPlainRecurrence => m_Plain;
+
+        /// <summary>
+        /// A bound on |x_{k+1} − 2·x_k + x_{k−1}| over a run of <paramref name="steps"/> plain steps (<see cref="HasPlainRecurrence"/>,
+        /// no hook, no cap) from <paramref name="start"/>, entered with velocity <paramref name="startVelocity"/> and left with
+        /// <paramref name="endVelocity"/>, taken from the recurrence instead of the samples.
+        /// <para>
+        /// In float, with u = 2⁻²⁴ per rounding and per component: x_{k+1} = x_k + fl(h·v_{k+1}) + r (|r| ≤ u·|x_{k+1}|), the
+        /// product off h·v_{k+1} by at most u·h·|v_{k+1}|, and v_{k+1} = v_k + fl(h·a) + s (|s| ≤ u·|v_{k+1}|, |fl(h·a)| ≤ h·|a|·(1 + u);
+        /// the damping factor is 1 and the zero hook adds nothing, both exact). So the second difference is h·fl(h·a) plus
+        /// at most u·(h·(2·|v_{k+1}| + |v_k|) + |x_{k+1}| + |x_k|), in 1-norms for the error vector: at most
+        /// h²·A·(1 + u) + u·(3·h·V + 2·X) with A the larger acceleration, V ≥ every |v|₁ and X ≥ every |x|₁ of the run.
+        /// V is the larger end speed plus one step's change (|v| is largest at an end, up to rounding), X the start plus the
+        /// run's travel. The bound is returned with slack 2⁻¹⁹ on the first term and 4u on the second: more than the float
+        /// rounding of the bound and of its later use (<see cref="BlockSearch.LargestBend"/> carries the same).
+        /// </para>
+        /// </summary>
+        public double PlainBend(Vector2 start, Vector2 startVelocity, Vector2 endVelocity, int steps)
+        {
+            double h = m_Step;
+            double speed = System.Math.Max(LengthL1(startVelocity), LengthL1(endVelocity)) + h * m_MaxAccelerationL1;
+            double reach = LengthL1(start) + (steps + 1) * h * speed;
+            const double firstSlack = 1.0 + 1.0 / (1 << 19);
+            const double roundingSlack = 1.0 / (1 << 22);
+            return h * h * m_MaxAcceleration * firstSlack + roundingSlack * (3.0 * h * speed + 2.0 * reach);
+        }
+
+        static double Length(Vector2 v) => System.Math.Sqrt((double)v.X * v.X + (double)v.Y * v.Y);
+
+        static double LengthL1(Vector2 v) => System.Math.Abs((double)v.X) + System.Math.Abs((double)v.Y);
 
         /// <summary>The step h (seconds).</summary>
         public float StepSize => m_Step;
@@ -83,7 +129,10 @@ namespace Touchdown
             // Box2D clamps the translation of the step, h·|v| ≤ h·vmax, by scaling the velocity itself.
             float speedSquared = v.X * v.X + v.Y * v.Y;
             if (speedSquared > m_MaxSpeed * m_MaxSpeed)
+            {
                 v *= m_MaxSpeed / (float)System.Math.Sqrt(speedSquared);
+                Clamped = true;
+            }
 
             Velocity = v;
             Position += h * v;

@@ -1,3 +1,4 @@
+using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 
@@ -27,5 +28,8 @@ namespace Touchdown
         }
 
         public Vector2 ContactVelocity(float time, Vector2 sampleVelocity) => m_Curve.VelocityAt(time);
+
+        /// <summary>Unused: curve blocks are inflated by the curve's own bound (<see cref="SearchBlock.OnCurve"/>).</summary>
+        public double BlockBend(ReadOnlySpan<Vector2> positions) => 0.0;
     }
 }

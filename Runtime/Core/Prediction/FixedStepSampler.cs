@@ -1,3 +1,4 @@
+using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 
@@ -11,6 +12,7 @@ namespace Touchdown
     internal struct FixedStepSampler<THook> : IPathSampler where THook : struct, IAccelerationHook
     {
         FixedStepIntegrator m_Body;
+        Vector2 m_BlockStartVelocity;
 
         /// <summary>The hook asked for extra acceleration at the start of every step.</summary>
         public THook Hook;
@@ -18,6 +20,7 @@ namespace Touchdown
         public FixedStepSampler(in LaunchState launch, in PredictionSettings settings, in THook hook)
         {
             m_Body = new FixedStepIntegrator(launch, settings);
+            m_BlockStartVelocity = launch.Velocity;
             Hook = hook;
         }
 
@@ -36,5 +39,18 @@ namespace Touchdown
         }
 
         public Vector2 ContactVelocity(float time, Vector2 sampleVelocity) => sampleVelocity;
+
+        /// <summary>
+        /// The bend of the block just sampled: from the recurrence when its steps were plain (no hook, see
+        /// <see cref="FixedStepIntegrator.PlainBend"/>), else measured from the samples (<see cref="BlockSearch.LargestBend"/>).
+        /// </summary>
+        public double BlockBend(ReadOnlySpan<Vector2> positions)
+        {
+            Vector2 startVelocity = m_BlockStartVelocity;
+            bool plain = typeof(THook) == typeof(NoExtraAcceleration) && m_Body.HasPlainRecurrence && !m_Body.Clamped;
+            m_BlockStartVelocity = m_Body.Velocity;
+            m_Body.Clamped = false;
+            return plain ? m_Body.PlainBend(positions[0], startVelocity, m_BlockStartVelocity, positions.Length - 1) : BlockSearch.LargestBend(positions);
+        }
     }
 }

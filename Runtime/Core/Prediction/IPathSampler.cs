@@ -1,3 +1,4 @@
+using System;
 using System.Numerics;
 
 namespace Touchdown
@@ -25,5 +26,11 @@ namespace Touchdown
         /// <summary>The body's velocity at a contact at <paramref name="time"/> on the segment ending at a sample whose
         /// <see cref="Next"/> velocity was <paramref name="sampleVelocity"/>.</summary>
         Vector2 ContactVelocity(float time, Vector2 sampleVelocity);
+
+        /// <summary>
+        /// Called once after each block is sampled, with its samples <paramref name="positions"/>[0..n] (sample 0 the previous
+        /// block's last): a bound on their second differences |x_{k+1} − 2·x_k + x_{k−1}| (<see cref="SearchBlock.Bend"/>).
+        /// </summary>
+        double BlockBend(ReadOnlySpan<Vector2> positions);
     }
 }

@@ -104,7 +104,7 @@ namespace Touchdown
                 {
                     block.Positions = positions.Slice(0, n + 1);
                     if (!block.OnCurve)
-                        block.Bend = BlockSearch.LargestBend(block.Positions);
+                        block.Bend = sampler.BlockBend(block.Positions);
                     block.StartTime = done * block.Step;
                     block.StepBase = done;
                     block.Guessing = true;

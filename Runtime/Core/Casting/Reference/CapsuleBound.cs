@@ -61,32 +61,88 @@ namespace Touchdown
             Entry(c + core[0], coreCount == 1 ? c + core[0] : c + core[1], radius, d, maxT, out t);
 
         /// <summary>
-        /// Contact features of a bounding disc centred at <paramref name="c"/> entered at fraction <paramref name="t"/> by a probe
-        /// with a two-point core (<paramref name="core0"/>, <paramref name="core1"/>, relative to its centre): the point is the
-        /// disc's centre, the normal points from it to the nearest point of the core there, so it faces the probe as the
-        /// surface under the disc does.
+        /// The first fraction in [0, <paramref name="maxT"/>] at which a probe core (1 point, or the 2-point segment
+        /// core0–core1 of a capsule, relative to the probe's centre) swept along d comes within <paramref name="radius"/> of the
+        /// segment ab (relative to the sweep start; a = b: a point). Two segments that do not cross are closest at an end of one
+        /// of them, so before they first come within the radius every end-to-segment distance exceeds it and at that moment one
+        /// equals it: the entry is the earliest of four capsule entries (each end of the core against ab, each end of ab
+        /// against the core, the latter moving by −d relative to the end), or 0 when the segments cross at the start. Widened
+        /// by float noise like <see cref="Entry"/>: a bound, never later than the exact entry.
         /// </summary>
-        internal static void DiscFeatures(Vector2 c, Vector2 core0, Vector2 core1, float t, Vector2 d, out Vector2 point, out Vector2 normal)
+        internal static bool SegmentEntry(Vector2 a, Vector2 b, float radius, Span<Vector2> core, int coreCount, Vector2 d, float maxT, out float t)
         {
-            Vector2 from = t * d + core0, e = core1 - core0;
-            float ee = Vector2.Dot(e, e);
-            Vector2 nearest = ee > 0f ? from + Math.Clamp(Vector2.Dot(c - from, e) / ee, 0f, 1f) * e : from;
-            Vector2 away = nearest - c;
+            Vector2 c0 = core[0];
+            if (coreCount == 1)
+                return Entry(a - c0, b - c0, radius, d, maxT, out t);
+            Vector2 c1 = core[1];
+            if (Cross(a, b, c0, c1))
+            {
+                t = 0f;
+                return true;
+            }
+            t = float.PositiveInfinity;
+            if (Entry(a - c0, b - c0, radius, d, maxT, out float e))
+                t = e;
+            if (Entry(a - c1, b - c1, radius, d, maxT, out e) && e < t)
+                t = e;
+            if (Entry(a - c0, a - c1, radius, d, maxT, out e) && e < t)
+                t = e;
+            if (Entry(b - c0, b - c1, radius, d, maxT, out e) && e < t)
+                t = e;
+            return t <= maxT;
+        }
+
+        /// <summary>
+        /// Contact features of a closed-form bound entered at fraction <paramref name="t"/>: the point of the segment ab nearest
+        /// the probe core there, and the unit normal from it towards the core (+Y when they touch), so a conservative hit
+        /// names the surface it approaches. For a 1-point core this is the projection of the core point onto ab.
+        /// </summary>
+        internal static void Features(Vector2 a, Vector2 b, Span<Vector2> core, int coreCount, float t, Vector2 d, out Vector2 point, out Vector2 normal)
+        {
+            Vector2 p = t * d + core[0];
+            Vector2 q = coreCount == 1 ? p : t * d + core[1];
+            // The projection of p onto ab first (the only candidate for a 1-point core), then the other three end pairs.
+            point = Nearest(a, b, p);
+            Vector2 onCore = p;
+            float best = (p - point).LengthSquared();
+            if (coreCount > 1)
+            {
+                Consider(Nearest(a, b, q), q, ref best, ref point, ref onCore);
+                Consider(a, Nearest(p, q, a), ref best, ref point, ref onCore);
+                Consider(b, Nearest(p, q, b), ref best, ref point, ref onCore);
+            }
+            Vector2 away = onCore - point;
             float length = away.Length();
-            point = c;
             normal = length > 0f ? away / length : new Vector2(0f, 1f);
         }
 
-        /// <summary>The conservative hit of an entry at t: the nearest point of segment ab to the probe centre t·d.</summary>
-        internal static void Features(Vector2 a, Vector2 b, float t, Vector2 d, out Vector2 point, out Vector2 normal)
+        static void Consider(Vector2 onTarget, Vector2 onCore, ref float best, ref Vector2 point, ref Vector2 core)
         {
-            Vector2 centre = t * d, e = b - a;
-            float ee = Vector2.Dot(e, e);
-            point = ee > 0f ? a + Math.Clamp(Vector2.Dot(centre - a, e) / ee, 0f, 1f) * e : a;
-            Vector2 away = centre - point;
-            float length = away.Length();
-            normal = length > 0f ? away / length : new Vector2(0f, 1f);
+            float squared = (onCore - onTarget).LengthSquared();
+            if (squared < best)
+            {
+                best = squared;
+                point = onTarget;
+                core = onCore;
+            }
         }
+
+        /// <summary>The point of segment ab nearest <paramref name="p"/>.</summary>
+        static Vector2 Nearest(Vector2 a, Vector2 b, Vector2 p)
+        {
+            Vector2 e = b - a;
+            float ee = Vector2.Dot(e, e);
+            return ee > 0f ? a + Math.Clamp(Vector2.Dot(p - a, e) / ee, 0f, 1f) * e : a;
+        }
+
+        /// <summary>Whether segments ab and cd meet (touching or collinear overlap counts, which only makes a bound earlier).</summary>
+        static bool Cross(Vector2 a, Vector2 b, Vector2 c, Vector2 d)
+        {
+            float o1 = Orientation(a, b, c), o2 = Orientation(a, b, d), o3 = Orientation(c, d, a), o4 = Orientation(c, d, b);
+            return o1 * o2 <= 0f && o3 * o4 <= 0f;
+        }
+
+        static float Orientation(Vector2 a, Vector2 b, Vector2 c) => (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
 
         // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r² > 0 (outside), discriminant a·r² − (d × v)²; the entry
         // root written c / (h + √disc) stays accurate when the ray grazes.

@@ -26,6 +26,13 @@ namespace Touchdown
         // the subtree, radius and rounding pad included), for the query's bound on a node much smaller than the probe.
         internal Vector2[] NodeCenter = Array.Empty<Vector2>();
         internal float[] NodeRadius = Array.Empty<float>();
+
+        // Node i's bounding capsule: the segment NodeAxisA–NodeAxisB between its extreme vertices along the box's longer side,
+        // and NodeThickness, the farthest any primitive of the subtree reaches from it (radius and a rounding pad included).
+        // Thin for a run of chain segments however long the run, where the disc grows with its length.
+        internal Vector2[] NodeAxisA = Array.Empty<Vector2>();
+        internal Vector2[] NodeAxisB = Array.Empty<Vector2>();
+        internal float[] NodeThickness = Array.Empty<float>();
         internal int Nodes;
 
         /// <summary>Grows the arrays so a tree over <paramref name="primitiveCount"/> primitives fits.</summary>
@@ -42,6 +49,9 @@ namespace Touchdown
             NodeCount = new int[2 * capacity];
             NodeCenter = new Vector2[2 * capacity];
             NodeRadius = new float[2 * capacity];
+            NodeAxisA = new Vector2[2 * capacity];
+            NodeAxisB = new Vector2[2 * capacity];
+            NodeThickness = new float[2 * capacity];
         }
 
         /// <summary>Rebuilds the tree over every primitive of <paramref name="store"/> (after <see cref="Reserve"/>).</summary>
@@ -76,6 +86,7 @@ namespace Touchdown
             NodeCenter[node] = 0.5f * (min + max);
             float size = Math.Max(Math.Max(Math.Abs(min.X), Math.Abs(min.Y)), Math.Max(Math.Abs(max.X), Math.Abs(max.Y)));
             NodeRadius[node] = 0.5f * Vector2.Distance(min, max) * (1f + 1e-6f) + 1e-6f * size;
+            BoundingCapsule(store, node, lo, hi, max.X - min.X >= max.Y - min.Y, size);
             if (hi - lo <= k_LeafSize)
             {
                 NodeFirst[node] = lo;
@@ -92,6 +103,57 @@ namespace Touchdown
             NodeCount[node] = 0;
             BuildNode(store, left, lo, mid);
             BuildNode(store, left + 1, mid, hi);
+        }
+
+        /// <summary>
+        /// The bounding capsule of primitives Order[lo..hi): its axis joins the vertices with the smallest and the largest
+        /// coordinate along the box's longer side, its thickness is the largest distance of any vertex from that axis plus the
+        /// vertex's primitive radius. A primitive is its vertices' convex hull grown by its radius, and a capsule is convex, so
+        /// the whole subtree lies inside. The thickness is widened by more than the float rounding of the distances (computed
+        /// in double) and of the coordinates, like the boxes' pad.
+        /// </summary>
+        void BoundingCapsule(PrimitiveStore store, int node, int lo, int hi, bool alongX, float size)
+        {
+            Vector2 a = default, b = default;
+            float low = float.PositiveInfinity, high = float.NegativeInfinity;
+            for (int i = lo; i < hi; i++)
+            {
+                int p = Order[i];
+                for (int k = store.First[p], end = store.First[p] + store.VertexCount[p]; k < end; k++)
+                {
+                    Vector2 v = store.Points[k];
+                    float key = alongX ? v.X : v.Y;
+                    if (key < low)
+                    {
+                        low = key;
+                        a = v;
+                    }
+                    if (key > high)
+                    {
+                        high = key;
+                        b = v;
+                    }
+                }
+            }
+
+            double ex = (double)b.X - a.X, ey = (double)b.Y - a.Y, ee = ex * ex + ey * ey;
+            double thickness = 0.0;
+            for (int i = lo; i < hi; i++)
+            {
+                int p = Order[i];
+                for (int k = store.First[p], end = store.First[p] + store.VertexCount[p]; k < end; k++)
+                {
+                    Vector2 v = store.Points[k];
+                    double vx = (double)v.X - a.X, vy = (double)v.Y - a.Y;
+                    double u = ee > 0.0 ? Math.Max(0.0, Math.Min(1.0, (vx * ex + vy * ey) / ee)) : 0.0;
+                    double dx = vx - u * ex, dy = vy - u * ey;
+                    thickness = Math.Max(thickness, Math.Sqrt(dx * dx + dy * dy) + store.Radius[p]);
+                }
+            }
+
+            NodeAxisA[node] = a;
+            NodeAxisB[node] = b;
+            NodeThickness[node] = (float)(thickness * (1.0 + 1e-6) + 1e-5 + 2e-6 * size);
         }
 
         // Quickselect (Hoare partition): afterwards Order[k] holds the k-th smallest centroid key and everything left of it is

@@ -75,20 +75,20 @@ namespace Touchdown
                 if (stackEntry[top] > bestT || (conservative && bestPrimitive >= 0 && stackEntry[top] >= bestT))
                     continue;
 
-                if (conservative && coreCount <= 2 && index.NodeRadius[node] < k_TinyPrimitive * reachMax)
+                if (conservative && coreCount <= 2 && index.NodeThickness[node] < k_TinyPrimitive * reachMax)
                 {
-                    // A whole subtree much smaller than the probe (a run of centimetre segments under a metre-sized probe): as for
-                    // a tiny primitive below, its bounding disc's entry stands for all of it, the probe grown by at most the
-                    // disc's diameter, a superset the sweep contract allows.
-                    Vector2 centre = index.NodeCenter[node] - start;
-                    if (CapsuleBound.DiscEntry(centre, index.NodeRadius[node] + probeRadius, core, coreCount, d, bestT, out float nodeT) &&
+                    // A whole subtree thin beside the probe (a run of centimetre segments under a metre-sized probe, however
+                    // long): as for a tiny primitive below, the entry of its bounding capsule stands for all of it, the probe
+                    // grown by at most the capsule's diameter across, a superset the sweep contract allows.
+                    Vector2 axisA = index.NodeAxisA[node] - start, axisB = index.NodeAxisB[node] - start;
+                    if (CapsuleBound.SegmentEntry(axisA, axisB, index.NodeThickness[node] + probeRadius, core, coreCount, d, bestT, out float nodeT) &&
                         (bestPrimitive < 0 || nodeT < bestT))
                     {
                         bestT = nodeT;
                         bestPrimitive = index.AnyPrimitive(node);
                         bestFromBound = true;
-                        boundA = centre;
-                        boundB = centre;
+                        boundA = axisA;
+                        boundB = axisB;
                         bestInside = nodeT <= 0f;
                         if (bestT <= 0f)
                             break; // nothing can be reached before the start
@@ -214,10 +214,8 @@ namespace Touchdown
                 return false;
 
             Vector2 centroid = start + bestT * d;
-            if (bestFromBound && coreCount == 2)
-                CapsuleBound.DiscFeatures(boundA, core[0], core[1], bestT, d, out bestPoint, out bestNormal); // a disc: segments take a 1-point core
-            else if (bestFromBound)
-                CapsuleBound.Features(boundA, boundB, bestT, d, out bestPoint, out bestNormal);
+            if (bestFromBound)
+                CapsuleBound.Features(boundA, boundB, core, coreCount, bestT, d, out bestPoint, out bestNormal);
             Vector2 contact = start + bestPoint;
             if (!IsFinite(centroid) || !IsFinite(contact) || !IsFinite(bestNormal))
                 return false;
