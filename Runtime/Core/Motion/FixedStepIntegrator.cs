@@ -1,3 +1,4 @@
+using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 
@@ -93,6 +94,61 @@ namespace Touchdown
             const double firstSlack = 1.0 + 1.0 / (1 << 19);
             const double roundingSlack = 1.0 / (1 << 22);
             return h * h * m_MaxAcceleration * firstSlack + roundingSlack * (3.0 * h * speed + 2.0 * reach);
+        }
+
+        /// <summary>
+        /// <see cref="Step"/> without a hook, <paramref name="count"/> times, writing the positions and velocities to
+        /// <paramref name="positions"/>[<paramref name="first"/> …] and <paramref name="velocities"/>[…]: the same float operations in
+        /// the same order, on locals rather than on the fields, so the search's sampling loop keeps the state in registers.
+        /// Stops after the first sample beyond <paramref name="limit"/> or with a non-finite velocity, and returns how many
+        /// samples before it stayed inside (the state is then that sample's, as after <see cref="Step"/>).
+        /// </summary>
+        public int StepUnhooked(Span<Vector2> positions, Span<Vector2> velocities, int first, int count, float limit)
+        {
+            float h = m_Step, damping = m_DampingFactor, maxSquared = m_MaxSpeed * m_MaxSpeed;
+            float downX = m_Gravity.Down.X, downY = m_Gravity.Down.Y;
+            float px = Position.X, py = Position.Y, vx = Velocity.X, vy = Velocity.Y;
+            int inside = count;
+            for (int j = 0; j < count; j++)
+            {
+                bool rising = vx * downX + vy * downY < 0f;
+                Vector2 a = rising ? m_RiseAcceleration : m_FallAcceleration;
+                // + 0f as Step adds the zero hook: it turns −0 into +0 exactly as Step's vector sum does.
+                float ax = a.X + 0f, ay = a.Y + 0f;
+                vx = (vx + h * ax) * damping;
+                vy = (vy + h * ay) * damping;
+                if (m_HasTerminalSpeed)
+                {
+                    Vector2 clamped = m_Gravity.ClampToTerminal(new Vector2(vx, vy));
+                    vx = clamped.X;
+                    vy = clamped.Y;
+                }
+
+                float speedSquared = vx * vx + vy * vy;
+                if (speedSquared > maxSquared)
+                {
+                    float scale = m_MaxSpeed / (float)System.Math.Sqrt(speedSquared);
+                    vx *= scale;
+                    vy *= scale;
+                    Clamped = true;
+                }
+
+                px += h * vx;
+                py += h * vy;
+                positions[first + j] = new Vector2(px, py);
+                velocities[first + j] = new Vector2(vx, vy);
+                if (!(System.Math.Abs(px) <= limit && System.Math.Abs(py) <= limit && vx - vx == 0f && vy - vy == 0f))
+                {
+                    inside = j;
+                    count = j + 1;
+                    break;
+                }
+            }
+
+            Position = new Vector2(px, py);
+            Velocity = new Vector2(vx, vy);
+            StepCount += count;
+            return inside;
         }
 
         static double Length(Vector2 v) => System.Math.Sqrt((double)v.X * v.X + (double)v.Y * v.Y);

@@ -29,6 +29,16 @@ namespace Touchdown
 
         public Vector2 ContactVelocity(float time, Vector2 sampleVelocity) => m_Curve.VelocityAt(time);
 
+        public int Fill(int index, int count, Span<Vector2> positions, Span<Vector2> velocities)
+        {
+            for (int j = 0; j < count; j++)
+            {
+                if (!Next(index + j, out positions[j + 1], out velocities[j + 1]))
+                    return j;
+            }
+            return count;
+        }
+
         /// <summary>Unused: curve blocks are inflated by the curve's own bound (<see cref="SearchBlock.OnCurve"/>).</summary>
         public double BlockBend(ReadOnlySpan<Vector2> positions) => 0.0;
     }

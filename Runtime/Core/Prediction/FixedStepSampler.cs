@@ -40,6 +40,18 @@ namespace Touchdown
 
         public Vector2 ContactVelocity(float time, Vector2 sampleVelocity) => sampleVelocity;
 
+        public int Fill(int index, int count, Span<Vector2> positions, Span<Vector2> velocities)
+        {
+            if (typeof(THook) == typeof(NoExtraAcceleration))
+                return m_Body.StepUnhooked(positions, velocities, 1, count, PredictionLimits.MaxCoordinate);
+            for (int j = 0; j < count; j++)
+            {
+                if (!Next(index + j, out positions[j + 1], out velocities[j + 1]))
+                    return j;
+            }
+            return count;
+        }
+
         /// <summary>
         /// The bend of the block just sampled: from the recurrence when its steps were plain (no hook, see
         /// <see cref="FixedStepIntegrator.PlainBend"/>), else measured from the samples (<see cref="BlockSearch.LargestBend"/>).

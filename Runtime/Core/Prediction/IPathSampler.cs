@@ -28,6 +28,13 @@ namespace Touchdown
         Vector2 ContactVelocity(float time, Vector2 sampleVelocity);
 
         /// <summary>
+        /// <see cref="Next"/> for samples <paramref name="index"/> … <paramref name="index"/> + <paramref name="count"/> − 1 into
+        /// <paramref name="positions"/> and <paramref name="velocities"/> from element 1 on; returns how many came before the first
+        /// that left the world (all <paramref name="count"/> when none did).
+        /// </summary>
+        int Fill(int index, int count, Span<Vector2> positions, Span<Vector2> velocities);
+
+        /// <summary>
         /// Called once after each block is sampled, with its samples <paramref name="positions"/>[0..n] (sample 0 the previous
         /// block's last): a bound on their second differences |x_{k+1} − 2·x_k + x_{k−1}| (<see cref="SearchBlock.Bend"/>).
         /// </summary>

@@ -89,16 +89,9 @@ namespace Touchdown
             while (done < steps)
             {
                 int n = Math.Min(size, steps - done);
-                bool leftWorld = false;
-                for (int j = 1; j <= n; j++)
-                {
-                    if (!sampler.Next(done + j, out positions[j], out velocities[j]))
-                    {
-                        leftWorld = true;
-                        n = j - 1;
-                        break;
-                    }
-                }
+                int inside = sampler.Fill(done + 1, n, positions, velocities);
+                bool leftWorld = inside < n;
+                n = inside;
 
                 if (n > 0)
                 {
