@@ -82,8 +82,11 @@ namespace Touchdown.Benchmarks
             {
                 for (int i = 0; i < n; i++)
                 {
-                    for (int c = 0; c < s_Contenders.Length; c++)
+                    // The order rotates from round to round (and launch to launch), so no contender always meets a launch's
+                    // part of the world first: on the 100 000-segment set the first to run pays that part's cache misses.
+                    for (int k = 0; k < s_Contenders.Length; k++)
                     {
+                        int c = (k + round + i) % s_Contenders.Length;
                         long begin = Stopwatch.GetTimestamp();
                         Contenders.Predict(s_Contenders[c], settings[c], work.Launches[i], ref caster);
                         double us = (Stopwatch.GetTimestamp() - begin) * 1e6 / Stopwatch.Frequency;

@@ -37,17 +37,7 @@ namespace Touchdown
             if (ee > 0f)
             {
                 CircleEntry(b, r2, d, dd, ref t);
-                // Sides: the origin lies w = −a·n from the line (n the unit normal); it enters the side facing it at
-                // (t·d − a)·n = sign(w)·radius, if that point projects onto the segment.
-                var n = new Vector2(-e.Y, e.X) / (float)Math.Sqrt(ee);
-                float w = -Vector2.Dot(a, n), dn = Vector2.Dot(d, n);
-                if (Math.Abs(w) > radius && dn != 0f)
-                {
-                    float ts = ((w > 0f ? radius : -radius) - w) / dn;
-                    float along = Vector2.Dot(ts * d - a, e);
-                    if (ts >= 0f && along >= 0f && along <= ee)
-                        t = Math.Min(t, ts);
-                }
+                SideEntry(a, e, ee, new Vector2(-e.Y, e.X) / (float)Math.Sqrt(ee), radius, d, ref t); // the side facing the origin
             }
 
             return t <= maxT;
@@ -80,16 +70,66 @@ namespace Touchdown
                 t = 0f;
                 return true;
             }
+
+            // The four capsule entries at once: the obstacle ab ⊕ −core is the parallelogram p0 p1 p2 p3 grown by the radius,
+            // whose boundary is its four corner circles and its four edges pushed out (two edges along e = b − a, two along
+            // g = c0 − c1). Each corner and each edge is shared by two of the capsules, so each is swept once; the radius is
+            // widened by at least what each capsule's own Entry would add.
+            Vector2 p0 = a - c0, p1 = b - c0, p2 = b - c1, p3 = a - c1;
+            radius += 1e-6f + 2e-6f * (L1(p0) + L1(p1) + L1(p2) + L1(p3) + L1(d) + radius);
+            float r2 = radius * radius;
+            Vector2 e = b - a, g = c0 - c1;
+            float ee = Vector2.Dot(e, e), gg = Vector2.Dot(g, g);
+            if (Within(p0, e, ee, r2) || Within(p3, e, ee, r2) || Within(p0, g, gg, r2) || Within(p1, g, gg, r2))
+            {
+                t = 0f;
+                return true; // already within reach at the start
+            }
+
             t = float.PositiveInfinity;
-            if (Entry(a - c0, b - c0, radius, d, maxT, out float e))
-                t = e;
-            if (Entry(a - c1, b - c1, radius, d, maxT, out e) && e < t)
-                t = e;
-            if (Entry(a - c0, a - c1, radius, d, maxT, out e) && e < t)
-                t = e;
-            if (Entry(b - c0, b - c1, radius, d, maxT, out e) && e < t)
-                t = e;
+            float dd = Vector2.Dot(d, d);
+            CircleEntry(p0, r2, d, dd, ref t);
+            CircleEntry(p1, r2, d, dd, ref t);
+            CircleEntry(p2, r2, d, dd, ref t);
+            CircleEntry(p3, r2, d, dd, ref t);
+            if (ee > 0f)
+            {
+                var n = new Vector2(-e.Y, e.X) / (float)Math.Sqrt(ee);
+                SideEntry(p0, e, ee, n, radius, d, ref t);
+                SideEntry(p3, e, ee, n, radius, d, ref t);
+            }
+            if (gg > 0f)
+            {
+                var n = new Vector2(-g.Y, g.X) / (float)Math.Sqrt(gg);
+                SideEntry(p0, g, gg, n, radius, d, ref t);
+                SideEntry(p1, g, gg, n, radius, d, ref t);
+            }
             return t <= maxT;
+        }
+
+        static float L1(Vector2 v) => Math.Abs(v.X) + Math.Abs(v.Y);
+
+        /// <summary>Whether the origin lies within √<paramref name="r2"/> of the segment from q along <paramref name="e"/>.</summary>
+        static bool Within(Vector2 q, Vector2 e, float ee, float r2)
+        {
+            float u = ee > 0f ? Math.Clamp(-Vector2.Dot(q, e) / ee, 0f, 1f) : 0f;
+            return (q + u * e).LengthSquared() <= r2;
+        }
+
+        /// <summary>
+        /// The origin, w = −q·n from the line through q along e (n its unit normal), enters the side facing it at
+        /// (t·d − q)·n = sign(w)·radius, if that point projects onto the segment q → q + e.
+        /// </summary>
+        static void SideEntry(Vector2 q, Vector2 e, float ee, Vector2 n, float radius, Vector2 d, ref float t)
+        {
+            float w = -Vector2.Dot(q, n), dn = Vector2.Dot(d, n);
+            if (Math.Abs(w) > radius && dn != 0f)
+            {
+                float ts = ((w > 0f ? radius : -radius) - w) / dn;
+                float along = Vector2.Dot(ts * d - q, e);
+                if (ts >= 0f && along >= 0f && along <= ee)
+                    t = Math.Min(t, ts);
+            }
         }
 
         /// <summary>

@@ -102,8 +102,8 @@ namespace Touchdown
                 if (count == 0)
                 {
                     // Push the farther child first so the nearer one is swept first and tightens bestT sooner.
-                    bool hitL = SlabEntry(index.NodeMin[first] - reach, index.NodeMax[first] + reach, start, inv, bestT, out float tL);
-                    bool hitR = SlabEntry(index.NodeMin[first + 1] - reach, index.NodeMax[first + 1] + reach, start, inv, bestT, out float tR);
+                    bool hitL = ChildEntry(index, first, start, reach, inv, core, coreCount, probeRadius, d, bestT, conservative ? 0f : reachMax, out float tL);
+                    bool hitR = ChildEntry(index, first + 1, start, reach, inv, core, coreCount, probeRadius, d, bestT, conservative ? 0f : reachMax, out float tR);
                     if (hitL && hitR)
                     {
                         bool leftNearer = tL <= tR;
@@ -221,6 +221,27 @@ namespace Touchdown
                 return false;
 
             hit = new CastHit(contact, bestNormal, centroid, bestT, store.SurfaceId[bestPrimitive], bestInside);
+            return true;
+        }
+
+        /// <summary>
+        /// When the sweep first reaches <paramref name="node"/>'s subtree, for pruning and ordering: its box grown by the probe's
+        /// reach (a slab test), and for a subtree much smaller than a probe with a 1- or 2-point core also its bounding disc
+        /// (<see cref="CapsuleBound.DiscEntry"/>), which is reached no earlier than anything inside and much later than the box
+        /// beside a round probe end: under a metre-sized probe, runs of centimetre segments are then swept in the order the
+        /// probe really meets them, so the first narrow phases find the contact and the rest are pruned.
+        /// </summary>
+        static bool ChildEntry(PrimitiveBvh index, int node, Vector2 start, Vector2 reach, Vector2 inv, Span<Vector2> core, int coreCount,
+            float probeRadius, Vector2 d, float bestT, float reachMax, out float entry)
+        {
+            if (!SlabEntry(index.NodeMin[node] - reach, index.NodeMax[node] + reach, start, inv, bestT, out entry))
+                return false;
+            if (coreCount > 2 || !(index.NodeRadius[node] < k_SmallPrimitive * reachMax))
+                return true;
+            if (!CapsuleBound.SegmentEntry(index.NodeAxisA[node] - start, index.NodeAxisB[node] - start, index.NodeThickness[node] + probeRadius,
+                    core, coreCount, d, bestT, out float bound))
+                return false;
+            entry = Math.Max(entry, bound);
             return true;
         }
 
