@@ -84,11 +84,41 @@ namespace Touchdown.Box2D
                 return Native.td_world_raycast(Handle, from.X, from.Y, to.X, to.Y, p, hits.Length);
         }
 
-        /// <summary>Fixtures whose broad-phase boxes overlap the box (<c>b2World::QueryAABB</c>); returns how many (may exceed the span).</summary>
+        /// <summary>
+        /// Fixtures whose broad-phase (fat) boxes overlap the box, as <c>b2World::QueryAABB</c> reports them but each fixture
+        /// once (a chain's children report it only the first time); returns how many (may exceed the span). No allocation.
+        /// </summary>
         public unsafe int QueryAabb(Vector2 lower, Vector2 upper, Span<IntPtr> fixtures)
         {
             fixed (IntPtr* p = fixtures)
                 return Native.td_world_query_aabb(Handle, lower.X, lower.Y, upper.X, upper.Y, p, fixtures.Length);
+        }
+
+        /// <summary>
+        /// Sweeps a convex probe through the world in one native call (<c>td_world_sweep</c>): the broad phase over the swept
+        /// box, then <c>b2ShapeCast</c> against each fixture child the sweep may reach, nearest entry first, stopping once no
+        /// later one can beat the best contact. The probe touches a fixture when their cores come within
+        /// σ = max(0.01, radius + <paramref name="inflation"/>) (a skinned edge or polygon against the probe's radius). A
+        /// probe that starts within σ of a core is reported at fraction 0 with <see cref="Native.SweepHit.StartedInside"/>
+        /// set; an exact sweep reports it only when the motion goes into the fixture. Ties go to the lower fixture user id.
+        /// Returns false with a default hit for non-finite input. Not for a bare point (use <see cref="RayCast"/>).
+        /// </summary>
+        /// <param name="probe">The probe's core points in probe space (1 to 8: a circle, capsule or polygon) and its radius (world units, ≥ 0).</param>
+        /// <param name="start">Where the probe's origin starts (world units).</param>
+        /// <param name="end">Where it ends.</param>
+        /// <param name="inflation">Added to the probe's radius (world units; negative counts as 0).</param>
+        /// <param name="conservative">True: a contact no later than the first touch (within <c>b2ShapeCast</c>'s 2.5 mm tolerance of σ); false: advanced to σ with <c>b2Distance</c>.</param>
+        /// <param name="hit">The first contact: point on the fixture's core, normal towards the probe, fraction of the translation in [0, 1], user id.</param>
+        /// <param name="maskBits">Fixtures whose filter category shares no bit with this are skipped.</param>
+        /// <returns>True when the probe touches a fixture within the sweep.</returns>
+        public bool Sweep(in Native.Proxy probe, Vector2 start, Vector2 end, float inflation, bool conservative, out Native.SweepHit hit, ushort maskBits = 0xFFFF)
+        {
+            var input = new Native.SweepInput
+            {
+                StartX = start.X, StartY = start.Y, EndX = end.X, EndY = end.Y, Inflation = inflation,
+                Conservative = conservative ? 1 : 0, MaskBits = maskBits,
+            };
+            return Native.td_world_sweep(Handle, probe, input, out hit) != 0;
         }
 
         /// <summary>Fixtures overlapping the box as wrappers (allocates; for tests).</summary>

@@ -20,6 +20,7 @@ namespace Touchdown.Box2D
         [DllImport(k_Library)] public static extern unsafe int td_world_events(IntPtr world, ContactEvent* output, int capacity);
         [DllImport(k_Library)] public static extern unsafe int td_world_raycast(IntPtr world, float x1, float y1, float x2, float y2, RayHit* output, int capacity);
         [DllImport(k_Library)] public static extern unsafe int td_world_query_aabb(IntPtr world, float lx, float ly, float ux, float uy, IntPtr* output, int capacity);
+        [DllImport(k_Library)] public static extern int td_world_sweep(IntPtr world, in Proxy probe, in SweepInput input, out SweepHit hit);
 
         [DllImport(k_Library)] public static extern IntPtr td_body_create(IntPtr world, int type, float x, float y, float angle, long userId);
         [DllImport(k_Library)] public static extern void td_body_destroy(IntPtr body);
@@ -108,6 +109,24 @@ namespace Touchdown.Box2D
 
         [StructLayout(LayoutKind.Sequential)]
         public struct Transform { public float X, Y, Angle; }
+
+        [StructLayout(LayoutKind.Sequential)]
+        public struct SweepInput
+        {
+            public float StartX, StartY, EndX, EndY, Inflation;
+            public int Conservative;
+            public ushort MaskBits, Reserved;
+        }
+
+        [StructLayout(LayoutKind.Sequential)]
+        public struct SweepHit
+        {
+            public float Px, Py, Nx, Ny, Fraction;
+            public int StartedInside;
+            public long UserId;
+            public IntPtr Fixture;
+            public int Child, Reserved;
+        }
 
         [StructLayout(LayoutKind.Sequential)]
         public struct CastOutput { public float Px, Py, Nx, Ny, Lambda; public int Iterations; }

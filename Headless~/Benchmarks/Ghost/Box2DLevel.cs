@@ -8,8 +8,8 @@ namespace Touchdown.Benchmarks
     /// <summary>
     /// A level-sized Box2D 2.4.1 world for the ghost benchmark: hilly ground of separate two-sided edges, floating platforms
     /// (rotated boxes) and convex rocks, all static fixtures on one static body at the origin. Every fixture has one child,
-    /// so <c>b2World::QueryAABB</c> names each at most once. The table keeps each fixture's <c>b2DistanceProxy</c> (with
-    /// Box2D's skin of 0.01 and without it) and its core bounds, read once from Box2D, so casts need no per-call look-up.
+    /// and its user id is its table index + 1 (the surface id a <see cref="Box2DCaster"/> reports). The table keeps each
+    /// fixture's core <c>b2DistanceProxy</c> (without Box2D's skin of 0.01), read once from Box2D, for the reference world.
     /// </summary>
     public sealed class Box2DLevel : IDisposable
     {
@@ -26,14 +26,8 @@ namespace Touchdown.Benchmarks
         public const float Left = -150f;
 
         readonly Dictionary<IntPtr, int> m_Index = new Dictionary<IntPtr, int>();
-        readonly List<Native.Proxy> m_SkinnedList = new List<Native.Proxy>();
         readonly List<Native.Proxy> m_CoreList = new List<Native.Proxy>();
-        readonly List<Vector2> m_MinList = new List<Vector2>();
-        readonly List<Vector2> m_MaxList = new List<Vector2>();
-        readonly Native.Proxy[] m_Skinned;
         readonly Native.Proxy[] m_Core;
-        readonly Vector2[] m_Min;
-        readonly Vector2[] m_Max;
 
         /// <summary>Builds the level from a fixed seed.</summary>
         public Box2DLevel()
@@ -69,10 +63,7 @@ namespace Touchdown.Benchmarks
                 Add(ground, B2ShapeDef.Polygon(hexagon));
             }
 
-            m_Skinned = m_SkinnedList.ToArray();
             m_Core = m_CoreList.ToArray();
-            m_Min = m_MinList.ToArray();
-            m_Max = m_MaxList.ToArray();
         }
 
         /// <summary>The Box2D world (static fixtures only, between ghost flights).</summary>
@@ -91,25 +82,10 @@ namespace Touchdown.Benchmarks
         /// <returns>The index.</returns>
         public int IndexOf(IntPtr fixture) => m_Index.TryGetValue(fixture, out int i) ? i : -1;
 
-        /// <summary>The fixture's distance proxy with Box2D's radius (0.01 for edges and polygons).</summary>
-        /// <param name="index">Table index.</param>
-        /// <returns>The proxy.</returns>
-        public ref readonly Native.Proxy Skinned(int index) => ref m_Skinned[index];
-
         /// <summary>The fixture's core: the same vertices with radius 0.</summary>
         /// <param name="index">Table index.</param>
         /// <returns>The proxy.</returns>
         public ref readonly Native.Proxy Core(int index) => ref m_Core[index];
-
-        /// <summary>Lower corner of the fixture core's bounds.</summary>
-        /// <param name="index">Table index.</param>
-        /// <returns>World units.</returns>
-        public Vector2 Min(int index) => m_Min[index];
-
-        /// <summary>Upper corner of the fixture core's bounds.</summary>
-        /// <param name="index">Table index.</param>
-        /// <returns>World units.</returns>
-        public Vector2 Max(int index) => m_Max[index];
 
         /// <summary>
         /// The same geometry as a <see cref="ReferenceWorld"/>: every fixture's core (an edge as a two-sided 2-point chain, a
@@ -137,28 +113,17 @@ namespace Touchdown.Benchmarks
         /// <summary>Destroys the Box2D world.</summary>
         public void Dispose() => World.Dispose();
 
-        unsafe void Add(B2Body body, B2ShapeDef def)
+        void Add(B2Body body, B2ShapeDef def)
         {
             def.UserId = m_CoreList.Count + 1;
             B2Fixture fixture = body.CreateFixture(def);
             if (fixture.IsNull || fixture.ChildCount != 1)
                 throw new InvalidOperationException("Box2D rejected a level fixture.");
             Native.Proxy proxy = fixture.Proxy(0);
-            var min = new Vector2(float.PositiveInfinity);
-            var max = new Vector2(float.NegativeInfinity);
-            for (int k = 0; k < proxy.Count; k++)
-            {
-                var v = new Vector2(proxy.V[2 * k], proxy.V[2 * k + 1]);
-                min = Vector2.Min(min, v);
-                max = Vector2.Max(max, v);
-            }
             Native.Proxy core = proxy;
             core.Radius = 0f;
             m_Index.Add(fixture.Handle, m_CoreList.Count);
-            m_SkinnedList.Add(proxy);
             m_CoreList.Add(core);
-            m_MinList.Add(min);
-            m_MaxList.Add(max);
         }
     }
 }

@@ -1,6 +1,7 @@
 // C ABI over Box2D 2.4.1: worlds, bodies, fixtures, contact events and the distance, shape-cast and TOI queries.
 // Nothing here changes Box2D's behaviour: each call forwards to the library and copies plain data in or out.
 #include "touchdown_box2d.h"
+#include "touchdown_box2d_world.h"
 
 #include <box2d/box2d.h>
 #include <box2d/b2_time_of_impact.h>
@@ -11,57 +12,9 @@
 
 namespace {
 
-struct World;
-
-// Records BeginContact/EndContact in call order and forwards PreSolve to the caller's filter.
-struct Listener final : b2ContactListener {
-    std::vector<td_contact_event> events;
-    td_presolve_fn presolve = nullptr;
-
-    void Record(b2Contact* contact, int32_t begin) { events.push_back(Describe(contact, begin)); }
-
-    static td_contact_event Describe(b2Contact* contact, int32_t begin) {
-        td_contact_event e{};
-        e.begin = begin;
-        b2Fixture* a = contact->GetFixtureA();
-        b2Fixture* b = contact->GetFixtureB();
-        e.fixtureA = a;
-        e.fixtureB = b;
-        e.userA = static_cast<int64_t>(a->GetUserData().pointer);
-        e.userB = static_cast<int64_t>(b->GetUserData().pointer);
-        e.pointCount = contact->GetManifold()->pointCount;
-        if (e.pointCount > 0) {
-            b2WorldManifold m;
-            contact->GetWorldManifold(&m);
-            e.normalX = m.normal.x; e.normalY = m.normal.y;
-            e.p0x = m.points[0].x; e.p0y = m.points[0].y; e.sep0 = m.separations[0];
-            if (e.pointCount > 1) { e.p1x = m.points[1].x; e.p1y = m.points[1].y; e.sep1 = m.separations[1]; }
-        }
-        b2Vec2 pa = a->GetBody()->GetPosition(), pb = b->GetBody()->GetPosition();
-        e.ax = pa.x; e.ay = pa.y; e.bx = pb.x; e.by = pb.y;
-        return e;
-    }
-
-    void BeginContact(b2Contact* contact) override { Record(contact, 1); }
-    void EndContact(b2Contact* contact) override { Record(contact, 0); }
-
-    void PreSolve(b2Contact* contact, const b2Manifold*) override {
-        if (presolve == nullptr) return;
-        b2WorldManifold m;
-        contact->GetWorldManifold(&m);
-        int64_t ua = static_cast<int64_t>(contact->GetFixtureA()->GetUserData().pointer);
-        int64_t ub = static_cast<int64_t>(contact->GetFixtureB()->GetUserData().pointer);
-        if (presolve(ua, ub, m.normal.x, m.normal.y, contact->GetManifold()->pointCount) == 0) contact->SetEnabled(false);
-    }
-};
-
-struct World {
-    b2World world;
-    Listener listener;
-    explicit World(b2Vec2 g) : world(g) { world.SetContactListener(&listener); }
-};
-
-World* AsWorld(void* p) { return static_cast<World*>(p); }
+using td::AsWorld;
+using td::Listener;
+using td::World;
 b2Body* AsBody(void* p) { return static_cast<b2Body*>(p); }
 b2Fixture* AsFixture(void* p) { return static_cast<b2Fixture*>(p); }
 
@@ -104,14 +57,6 @@ struct RayCollector final : b2RayCastCallback {
     }
 };
 
-struct AabbCollector final : b2QueryCallback {
-    std::vector<void*> fixtures;
-    bool ReportFixture(b2Fixture* f) override {
-        if (std::find(fixtures.begin(), fixtures.end(), f) == fixtures.end()) fixtures.push_back(f);
-        return true;
-    }
-};
-
 } // namespace
 
 TD_API int32_t td_version(void) { return b2_version.major * 100 + b2_version.minor * 10 + b2_version.revision; }
@@ -145,17 +90,6 @@ TD_API int32_t td_world_raycast(void* world, float x1, float y1, float x2, float
     int32_t n = std::min(capacity, static_cast<int32_t>(c.hits.size()));
     for (int32_t i = 0; i < n; ++i) out[i] = c.hits[i];
     return static_cast<int32_t>(c.hits.size());
-}
-
-TD_API int32_t td_world_query_aabb(void* world, float lx, float ly, float ux, float uy, void** out, int32_t capacity) {
-    AabbCollector c;
-    b2AABB box;
-    box.lowerBound.Set(lx, ly);
-    box.upperBound.Set(ux, uy);
-    AsWorld(world)->world.QueryAABB(&c, box);
-    int32_t n = std::min(capacity, static_cast<int32_t>(c.fixtures.size()));
-    for (int32_t i = 0; i < n; ++i) out[i] = c.fixtures[i];
-    return static_cast<int32_t>(c.fixtures.size());
 }
 
 TD_API void* td_body_create(void* world, int32_t type, float x, float y, float angle, int64_t userId) {

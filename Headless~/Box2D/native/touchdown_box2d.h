@@ -60,6 +60,27 @@ struct td_proxy {
 
 struct td_transform { float x, y, angle; };
 
+// One sweep of a convex probe through the world (td_world_sweep): its origin moves from start to end, unrotated.
+struct td_sweep_input {
+    float startX, startY, endX, endY; // world units
+    float inflation;                  // added to the probe's radius (world units; a negative value counts as 0)
+    int32_t conservative;             // 1: the contact no later than the first touch; 0: exact, advanced to core distance σ
+    uint16_t maskBits;                // fixtures whose filter categoryBits share no bit with it are skipped
+    uint16_t reserved;
+};
+
+// The first contact of a sweep: fixtures in order of fraction, then user id (lower first).
+struct td_sweep_hit {
+    float px, py;            // closest point on the fixture's core at the contact
+    float nx, ny;            // unit normal from the fixture towards the probe
+    float fraction;          // of the translation, in [0, 1]; 0 when startedInside
+    int32_t startedInside;   // 1: within σ of the fixture's core at the start (see td_world_sweep)
+    int64_t userId;          // the fixture's user id
+    void* fixture;           // the fixture
+    int32_t child;           // its child index (a chain's edge)
+    int32_t reserved;
+};
+
 struct td_cast_output { float px, py, nx, ny, lambda; int32_t iterations; };
 
 struct td_distance_output { float ax, ay, bx, by, distance; int32_t iterations; };
@@ -79,7 +100,17 @@ TD_API void td_world_set_presolve(void* world, td_presolve_fn fn);
 TD_API void td_world_step(void* world, float dt, int32_t velocityIterations, int32_t positionIterations);
 TD_API int32_t td_world_events(void* world, td_contact_event* out, int32_t capacity);
 TD_API int32_t td_world_raycast(void* world, float x1, float y1, float x2, float y2, td_ray_hit* out, int32_t capacity);
+// Every fixture whose broad-phase (fat) box overlaps the box, each once, in the order the tree first reports it; writes up
+// to `capacity` and returns how many there are. Linear in the proxies found; no allocation once warm.
 TD_API int32_t td_world_query_aabb(void* world, float lx, float ly, float ux, float uy, void** out, int32_t capacity);
+// Sweeps `probe` (core points in probe space, at most 8, and its radius without inflation) through the world in one call:
+// the broad phase over the swept box, then b2ShapeCast (probe radius + inflation) against each fixture child whose core
+// box grown by the probe's reach the sweep enters, in order of entry, stopping once the next entry lies beyond the best
+// contact. σ = max(0.01, probe radius + inflation) is the core distance at which the probe touches a skinned fixture. A
+// probe that starts within σ of a core is reported at fraction 0 as started inside (an exact sweep only when it moves
+// into it). Returns 1 with `out` filled on a hit, 0 otherwise (also for null or non-finite input). Not for a bare point
+// probe (radius + inflation 0): use td_world_raycast. No allocation once warm; one thread_local buffer per thread.
+TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep_input* in, td_sweep_hit* out);
 
 TD_API void* td_body_create(void* world, int32_t type, float x, float y, float angle, int64_t userId);
 TD_API void td_body_destroy(void* body);
