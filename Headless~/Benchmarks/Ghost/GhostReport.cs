@@ -9,7 +9,8 @@ namespace Touchdown.Benchmarks
     /// <summary>
     /// The <c>ghost</c> mode: <see cref="Flights"/> flights in a <see cref="Box2DLevel"/>, predicted three ways in one process
     /// against the same Box2D world: (a) the ghost, a Box2D body stepped until <c>BeginContact</c> (<see cref="Box2DGhost"/>);
-    /// (b) Touchdown's fixed-step model with a <see cref="Box2DCaster"/> sweeping the same circle; (c) the paper's method at
+    /// (b) Touchdown's fixed-step model with a <see cref="Box2DCaster"/> sweeping the same circle (one native call per cast that
+    /// runs Box2D's broad and narrow phase, as <c>Physics2D.CircleCast</c> does in Unity); (c) the paper's method at
     /// Δt = 0.02 s with Box2D ray casts (a point probe). Each flight is timed <see cref="Repeats"/> times per method, the three
     /// interleaved flight by flight so load on the machine hits them alike, and its fastest run is kept. The last line is the
     /// one-line summary. <c>TD_GHOST_DEBUG=1</c> also prints every flight whose step differs from the ghost's or between the
