@@ -105,6 +105,25 @@ namespace Touchdown.Box2D.Tests
             Assert.That(h.UserId, Is.EqualTo(3));
         }
 
+        [Test]
+        public void FixtureOnAMovedAndTurnedBody_IsSweptWhereTheBodyPutsIt()
+        {
+            using var world = new B2World(Vector2.Zero);
+            // The edge (−1, 0)–(1, 0) on a body at (3, 1) turned a quarter turn is the vertical segment x = 3, y ∈ [0, 2].
+            B2Body body = world.CreateBody(B2BodyType.Static, new Vector2(3f, 1f), MathF.PI / 2f);
+            var edge = B2ShapeDef.Edge(new Vector2(-1f, 0f), new Vector2(1f, 0f));
+            edge.UserId = 2;
+            body.CreateFixture(edge);
+            Assert.That(world.Sweep(Circle(0.25f), new Vector2(0f, 1.5f), new Vector2(6f, 1.5f), 0f, false, out Native.SweepHit h), Is.True);
+            Assert.That(h.Fraction, Is.EqualTo((3f - 0.25f) / 6f).Within(1e-5f));
+            Assert.That(new[] { h.Px, h.Py, h.Nx, h.Ny }, Is.EqualTo(new[] { 3f, 1.5f, -1f, 0f }).Within(1e-5f));
+            Assert.That(world.Sweep(Circle(0.25f), new Vector2(0f, 3f), new Vector2(6f, 3f), 0f, false, out _), Is.False, "above its top end at y = 2");
+            // 0.2 from it at the start: moving away is only a conservative contact.
+            Assert.That(world.Sweep(Circle(0.25f), new Vector2(2.8f, 1f), new Vector2(1f, 1f), 0f, false, out _), Is.False);
+            Assert.That(world.Sweep(Circle(0.25f), new Vector2(2.8f, 1f), new Vector2(1f, 1f), 0f, true, out Native.SweepHit inside), Is.True);
+            Assert.That(inside.StartedInside, Is.EqualTo(1));
+        }
+
         [TestCase(false)]
         [TestCase(true)]
         public void TwoEdges_TheNearerWins_AndAnExactTieGoesToTheLowerUserId(bool lowerFirst)

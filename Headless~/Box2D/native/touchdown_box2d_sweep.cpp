@@ -33,7 +33,7 @@ struct Candidate {
     float entry;
     int32_t order; // position in the tree's report order: equal entries keep it
     const b2FixtureProxy* proxy;
-    b2Vec2 min, max; // the child's core bounds grown by the reach
+    b2Vec2 min, max; // the child's core bounds in world space grown by the reach
 };
 
 // Slab test of one axis: narrows [t0, t1] to where p + t·u lies in [min, max]. A component too small to divide by keeps
@@ -61,12 +61,12 @@ b2Transform At(b2Vec2 p) {
     return xf;
 }
 
-// b2Distance of the fixture's core (at the identity) and the probe's core at `p`, from a cold cache.
-b2DistanceOutput Gap(const b2DistanceProxy& core, const b2DistanceProxy& probeCore, b2Vec2 p) {
+// b2Distance of the fixture's core (at its body's transform) and the probe's core at `p`, from a cold cache.
+b2DistanceOutput Gap(const b2DistanceProxy& core, const b2Transform& xf, const b2DistanceProxy& probeCore, b2Vec2 p) {
     b2DistanceInput in;
     in.proxyA = core;
     in.proxyB = probeCore;
-    in.transformA = At(b2Vec2(0.0f, 0.0f));
+    in.transformA = xf;
     in.transformB = At(p);
     in.useRadii = true;
     b2SimplexCache cache;
@@ -81,10 +81,10 @@ b2DistanceOutput Gap(const b2DistanceProxy& core, const b2DistanceProxy& probeCo
 // so the steps never pass the contact, and a flat face is reached in one. Returns +∞ when the probe turns away first, the
 // contact lies beyond the sweep's end, or the gap never comes within 1e-5 of σ (a graze within b2ShapeCast's tolerance
 // that does not touch, where the gap creeps towards σ past a corner without reaching it).
-float Advance(const b2DistanceProxy& core, const b2DistanceProxy& probeCore, b2Vec2 start, b2Vec2 d, float t, float sigma,
-              b2Vec2* normal, b2Vec2* point) {
+float Advance(const b2DistanceProxy& core, const b2Transform& xf, const b2DistanceProxy& probeCore, b2Vec2 start, b2Vec2 d,
+              float t, float sigma, b2Vec2* normal, b2Vec2* point) {
     for (int iteration = 0; iteration < k_AdvanceIterations; ++iteration) {
-        b2DistanceOutput gap = Gap(core, probeCore, b2Vec2(start.x + t * d.x, start.y + t * d.y));
+        b2DistanceOutput gap = Gap(core, xf, probeCore, b2Vec2(start.x + t * d.x, start.y + t * d.y));
         b2Vec2 onSurface = gap.pointA;
         if (gap.distance > 1e-6f) {
             *normal = b2Vec2((gap.pointB.x - onSurface.x) / gap.distance, (gap.pointB.y - onSurface.y) / gap.distance);
@@ -126,13 +126,22 @@ struct SweepGather {
     bool QueryCallback(int32 proxyId) {
         auto* proxy = static_cast<const b2FixtureProxy*>(broadPhase->GetUserData(proxyId));
         b2Fixture* f = proxy->fixture;
+        // The child's own box lies inside its fat box (which holds the shape's box at the body's transform): a segment
+        // that misses the fat box grown by the reach misses the own box too, found without reading the fixture.
+        const b2AABB& fat = broadPhase->GetFatAABB(proxyId);
+        float ignored;
+        if (!SegmentMeetsBox(b2Vec2(fat.lowerBound.x - reach.x, fat.lowerBound.y - reach.y),
+                             b2Vec2(fat.upperBound.x + reach.x, fat.upperBound.y + reach.y), start, d, &ignored))
+            return true;
         if ((f->GetFilterData().categoryBits & maskBits) == 0) return true;
         b2DistanceProxy core;
         core.Set(f->GetShape(), proxy->childIndex);
+        const b2Transform& xf = f->GetBody()->GetTransform();
         b2Vec2 lo(k_Never, k_Never), hi(-k_Never, -k_Never);
         for (int32 k = 0; k < core.m_count; ++k) {
-            lo.Set(std::min(lo.x, core.m_vertices[k].x), std::min(lo.y, core.m_vertices[k].y));
-            hi.Set(std::max(hi.x, core.m_vertices[k].x), std::max(hi.y, core.m_vertices[k].y));
+            b2Vec2 v = b2Mul(xf, core.m_vertices[k]);
+            lo.Set(std::min(lo.x, v.x), std::min(lo.y, v.y));
+            hi.Set(std::max(hi.x, v.x), std::max(hi.y, v.y));
         }
         Candidate c{0.0f, static_cast<int32_t>(out->size()), proxy, b2Vec2(lo.x - reach.x, lo.y - reach.y),
                     b2Vec2(hi.x + reach.x, hi.y + reach.y)};
@@ -199,6 +208,7 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
         skinned.Set(f->GetShape(), c.proxy->childIndex);
         core.Set(f->GetShape(), c.proxy->childIndex);
         core.m_radius = 0.0f;
+        const b2Transform& xf = f->GetBody()->GetTransform();
 
         // b2ShapeCast first: a hit at λ > 0 proves the start clear (its first separating plane lay beyond σ); λ = 0 means
         // touching at the start. Only when it reports nothing and the probe starts within the child's reach is b2Distance
@@ -206,7 +216,7 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
         b2ShapeCastInput cast;
         cast.proxyA = skinned;
         cast.proxyB = swept;
-        cast.transformA = At(b2Vec2(0.0f, 0.0f));
+        cast.transformA = xf;
         cast.transformB = At(start);
         cast.translationB = d;
         b2ShapeCastOutput output;
@@ -215,7 +225,7 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
             float t = std::min(output.lambda, 1.0f);
             b2Vec2 n = output.normal;
             b2Vec2 point(output.point.x - k_Sigma * n.x, output.point.y - k_Sigma * n.y); // b2ShapeCast's point lies on A's skin
-            if (!conservative && best.Beaten(t, id)) t = Advance(core, probeCore, start, d, t, sigma, &n, &point);
+            if (!conservative && best.Beaten(t, id)) t = Advance(core, xf, probeCore, start, d, t, sigma, &n, &point);
             if (best.Beaten(t, id)) best.Take(t, id, c.proxy, n, point, false);
             continue;
         }
@@ -224,7 +234,7 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
         // within σ is measured with b2Distance, since b2ShapeCast's "touching" reaches 2.5 mm past σ.
         const bool nearStart = start.x >= c.min.x && start.x <= c.max.x && start.y >= c.min.y && start.y <= c.max.y;
         if (!hit && !nearStart) continue;
-        b2DistanceOutput gap = Gap(core, probeCore, start);
+        b2DistanceOutput gap = Gap(core, xf, probeCore, start);
         if (gap.distance > sigma + 2.0f * k_Tolerance) continue; // clear at the start, and b2ShapeCast found no contact
         b2Vec2 onSurface = gap.pointA;
         b2Vec2 normal(0.0f, 0.0f);
@@ -239,7 +249,7 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
         if (gap.distance > sigma) {
             // Within b2ShapeCast's tolerance of σ at the start, where it refuses to cast ("initial overlap") or reports
             // λ = 0: the contact, if any, is found by advancing along the normal.
-            float t = Advance(core, probeCore, start, d, 0.0f, sigma, &normal, &onSurface);
+            float t = Advance(core, xf, probeCore, start, d, 0.0f, sigma, &normal, &onSurface);
             if (t <= 1.0f && best.Beaten(t, id)) best.Take(t, id, c.proxy, normal, onSurface, false);
             continue;
         }
