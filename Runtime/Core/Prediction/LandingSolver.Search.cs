@@ -89,24 +89,18 @@ namespace Touchdown
             while (done < steps)
             {
                 int n = Math.Min(size, steps - done);
-                bool leftWorld = false;
-                for (int j = 1; j <= n; j++)
-                {
-                    if (!sampler.Next(done + j, out positions[j], out velocities[j]))
-                    {
-                        leftWorld = true;
-                        n = j - 1;
-                        break;
-                    }
-                }
+                int inside = sampler.Fill(done + 1, n, positions, velocities);
+                bool leftWorld = inside < n;
+                n = inside;
 
                 if (n > 0)
                 {
                     block.Positions = positions.Slice(0, n + 1);
                     if (!block.OnCurve)
-                        block.Bend = BlockSearch.LargestBend(block.Positions);
+                        block.Bend = sampler.BlockBend(block.Positions);
                     block.StartTime = done * block.Step;
                     block.StepBase = done;
+                    block.Guessing = true;
                     if (BlockSearch.FirstHit(ref caster, ref block, 0, n, true, out int segment, out CastHit hit, out float time))
                     {
                         // Delay 1 (fixed-step only): registered at pose segment + 1 by the next step's collide phase (EngineContact).
