@@ -126,13 +126,6 @@ struct SweepGather {
     bool QueryCallback(int32 proxyId) {
         auto* proxy = static_cast<const b2FixtureProxy*>(broadPhase->GetUserData(proxyId));
         b2Fixture* f = proxy->fixture;
-        // The child's own box lies inside its fat box (which holds the shape's box at the body's transform): a segment
-        // that misses the fat box grown by the reach misses the own box too, found without reading the fixture.
-        const b2AABB& fat = broadPhase->GetFatAABB(proxyId);
-        float ignored;
-        if (!SegmentMeetsBox(b2Vec2(fat.lowerBound.x - reach.x, fat.lowerBound.y - reach.y),
-                             b2Vec2(fat.upperBound.x + reach.x, fat.upperBound.y + reach.y), start, d, &ignored))
-            return true;
         if ((f->GetFilterData().categoryBits & maskBits) == 0) return true;
         b2DistanceProxy core;
         core.Set(f->GetShape(), proxy->childIndex);
@@ -192,9 +185,10 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
     broadPhase.Query(&gather, box);
     // Like Box2D's own tree casts (b2DynamicTree::RayCast clips its segment to the best fraction so far): visit in order of
     // entry and stop once the next entry lies beyond the best contact, which no proxy entered later can beat.
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& l, const Candidate& r) {
-        return l.entry < r.entry || (l.entry == r.entry && l.order < r.order);
-    });
+    if (candidates.size() > 1)
+        std::sort(candidates.begin(), candidates.end(), [](const Candidate& l, const Candidate& r) {
+            return l.entry < r.entry || (l.entry == r.entry && l.order < r.order);
+        });
 
     const bool conservative = in->conservative != 0;
     const float noise = 1e-6f * (1.0f + std::sqrt(d.x * d.x + d.y * d.y));
@@ -204,9 +198,10 @@ TD_API int32_t td_world_sweep(void* world, const td_proxy* probe, const td_sweep
             break; // entered after the best contact (conservative: no earlier than it, only the fraction matters)
         b2Fixture* f = c.proxy->fixture;
         const int64_t id = static_cast<int64_t>(f->GetUserData().pointer);
-        b2DistanceProxy skinned, core;
+        b2DistanceProxy skinned;
         skinned.Set(f->GetShape(), c.proxy->childIndex);
-        core.Set(f->GetShape(), c.proxy->childIndex);
+        b2DistanceProxy core = skinned;
+        if (skinned.m_vertices == skinned.m_buffer) core.m_vertices = core.m_buffer; // a chain's edge is copied into the proxy
         core.m_radius = 0.0f;
         const b2Transform& xf = f->GetBody()->GetTransform();
 
