@@ -130,6 +130,15 @@ namespace Touchdown
                     return false;
                 }
 
+                if (lo == 0 && block.StepBase == 0 && !(reach.Fraction > k_SkipMargin))
+                {
+                    // The body starts within reach of a surface, most often the ground it jumps from: its first step is cast
+                    // exactly (an exact cast ignores the surface it leaves), then the rest of the block is probed afresh from
+                    // one step out, instead of halving spans that all start within reach.
+                    return FirstHit(ref caster, ref block, 0, 1, true, out segment, out hit, out hitTime)
+                        || FirstHit(ref caster, ref block, 1, hi, true, out segment, out hit, out hitTime);
+                }
+
                 // Nothing lies within the inflated sweep before the chord parameter the conservative hit reports, so every
                 // segment wholly covered by chord parameters below it is clear: resume at the first one that may touch.
                 int first = FirstReachable(ref block, lo, hi, reach.Fraction);

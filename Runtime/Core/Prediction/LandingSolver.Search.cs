@@ -9,14 +9,17 @@ namespace Touchdown
         internal const int k_MaxBlock = 32;
 
         /// <summary>
-        /// Segments in the first block. One, because a body that jumps off the ground starts within reach of it, so a
-        /// conservative cast from there always hits; blocks grow by <see cref="k_Growth"/> after each clear block.
+        /// Segments in the first block: four, cast conservatively like any block, so a prediction that starts in the air
+        /// (most of them: a predictor predicts every step of a flight) spends no cast on a single first step. A body that
+        /// starts within reach of a surface (jumping off the ground) makes that cast hit at once; its first step is then
+        /// cast exactly and the rest of the block probed from there (<see cref="BlockSearch.FirstHit"/>). Blocks grow by
+        /// <see cref="k_Growth"/> after each clear block.
         /// </summary>
-        internal const int k_FirstBlock = 1;
+        internal const int k_FirstBlock = 4;
 
         /// <summary>
-        /// Growth of the block after a clear one: 1, 4, 16, 32 segments reach full blocks in three casts (doubling takes
-        /// five), while a false alarm in the fourfold larger block still costs only the halvings after its hit's fraction.
+        /// Growth of the block after a clear one: 4, 16, 32 segments reach full blocks in two casts (doubling takes
+        /// four), while a false alarm in the fourfold larger block still costs only the casts after its hit's fraction.
         /// </summary>
         internal const int k_Growth = 4;
 
