@@ -159,6 +159,12 @@ namespace Touchdown
 
                     int n = store.VertexCount[p];
                     int firstPoint = store.First[p];
+                    if (!conservative && bestPrimitive >= 0 && n == 2 && coreCount == 2 && bound < k_SmallPrimitive * reachMax &&
+                        !CapsuleBound.SegmentEntry(store.Points[firstPoint] - start, store.Points[firstPoint + 1] - start, store.Radius[p] + probeRadius,
+                            core, coreCount, d, bestT, out _))
+                    {
+                        continue; // a small segment the capsule core cannot reach by the best hit: its narrow phase could not beat it
+                    }
                     if (n == 2)
                     {
                         if (!ClipSegment(store.Points[firstPoint], store.Points[firstPoint + 1], start, d, reach, target))
