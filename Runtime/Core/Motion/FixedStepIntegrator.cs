@@ -83,7 +83,9 @@ namespace Touchdown
         /// h²·A·(1 + u) + u·(3·h·V + 2·X) with A the larger acceleration, V ≥ every |v|₁ and X ≥ every |x|₁ of the run.
         /// V is the larger end speed plus one step's change (|v| is largest at an end, up to rounding), X the start plus the
         /// run's travel. The bound is returned with slack 2⁻¹⁹ on the first term and 4u on the second: more than the float
-        /// rounding of the bound and of its later use (<see cref="BlockSearch.LargestBend"/> carries the same).
+        /// rounding of the bound and of its later use (<see cref="BlockSearch.LargestBend"/> carries the same). A product
+        /// that underflows (a subnormal h·a) is off by at most 2⁻¹⁴⁹ absolutely, far below the 10⁻⁶ every conservative
+        /// inflation adds on top (<see cref="BlockSearch"/>).
         /// </para>
         /// </summary>
         public double PlainBend(Vector2 start, Vector2 startVelocity, Vector2 endVelocity, int steps)

@@ -7,7 +7,8 @@ namespace Touchdown
     /// <summary>
     /// Samples the fixed-step model: sample n is the pose after n physics steps of <see cref="FixedStepIntegrator"/>, and
     /// the body moves on the straight segment between two samples, as Box2D moves it. Holds the hook by value; the solver
-    /// copies it back to the caller's after the search, so a stateful hook sees every step in place.
+    /// copies it back to the caller's after the search, so a stateful hook sees every step in place (including the steps of the
+    /// last block past the contact, see <see cref="IAccelerationHook"/>).
     /// </summary>
     internal struct FixedStepSampler<THook> : IPathSampler where THook : struct, IAccelerationHook
     {

@@ -19,7 +19,7 @@ namespace Touchdown
 
         /// <summary>
         /// Growth of the block after a clear one: 4, 16, 32 segments reach full blocks in two casts (doubling takes
-        /// four), while a false alarm in the fourfold larger block still costs only the casts after its hit's fraction.
+        /// three), while a false alarm in the fourfold larger block still costs only the casts after its hit's fraction.
         /// </summary>
         internal const int k_Growth = 4;
 

@@ -161,8 +161,9 @@ namespace Touchdown.Tests
             Assert.That(failures, Is.Empty, $"seed {k_Seed}: {failures.Count} of {queries} conservative queries too thin; first: {(failures.Count > 0 ? failures[0] : "")}");
             // The float-exact parabolas reach the bound: their inflation exceeds the farthest vertex only by the rounding slack
             // of the bend (plain steps take it from the recurrence, FixedStepIntegrator.PlainBend, whose allowance for the
-            // rounding of positions of a few units is a few 10⁻³ of h²·|g|), so any inflation thinner than the bound fails above.
-            Assert.That(tightest, Is.LessThan(1e-2), $"seed {k_Seed}: closest relative slack of a float-exact parabola (an inflation wider than the bound needs no longer meets it)");
+            // rounding of positions of a few units is under 3·10⁻³ of h²·|g| there), so any inflation thinner than the bound
+            // fails above.
+            Assert.That(tightest, Is.LessThan(3e-3), $"seed {k_Seed}: closest relative slack of a float-exact parabola (an inflation wider than the bound needs no longer meets it)");
         }
 
         [Test]

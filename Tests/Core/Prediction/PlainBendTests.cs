@@ -25,10 +25,10 @@ namespace Touchdown.Tests
             {
                 double scale = Math.Pow(10, -1 + 7 * random.NextDouble());
                 var position = new Vector2((float)((random.NextDouble() * 2 - 1) * scale), (float)((random.NextDouble() * 2 - 1) * scale));
-                double speed = Math.Pow(10, -3 + 6 * random.NextDouble());
+                double speed = random.NextDouble() < 0.05 ? 0 : Math.Pow(10, -3 + 6 * random.NextDouble());
                 double heading = random.NextDouble() * 2 * Math.PI;
                 var velocity = new Vector2((float)(speed * Math.Cos(heading)), (float)(speed * Math.Sin(heading)));
-                double gravity = Math.Pow(10, -4 + 6 * random.NextDouble());
+                double gravity = random.NextDouble() < 0.05 ? 0 : Math.Pow(10, -4 + 6 * random.NextDouble());
                 double angle = random.NextDouble() * 2 * Math.PI;
                 var g = new Vector2((float)(gravity * Math.Cos(angle)), (float)(gravity * Math.Sin(angle)));
                 var settings = PredictionSettings.Default;
@@ -68,6 +68,80 @@ namespace Touchdown.Tests
             Assert.That(checkedRuns, Is.EqualTo(k_Runs));
             // Where positions round little against h²·|g| the bound is close to the truth (it is a bound, not a guess).
             Assert.That(tightest, Is.LessThan(1.01), $"seed {k_Seed}: the tightest bound / true second difference");
+        }
+
+        [Test]
+        public void BlockBend_AcrossBlocks_BoundsEachBlock_AndMeasuresBlocksWhereTheCapActs()
+        {
+            // The sampler as the search drives it: blocks of 4, 16, 32, 32, 32 steps, each block's sample 0 the last one's end,
+            // the start velocity carried over and the cap flag cleared per block. The cap (12 m/s) is first reached about
+            // 1.5 s in: the block where a step is scaled to it is measured from its samples, every other block takes the
+            // closed form, which is then within a percent of the truth at these coordinates.
+            var settings = PredictionSettings.Default;
+            settings.MaxTranslationSpeed = 12f;
+            var launch = new LaunchState(new Vector2(3f, 40f), new Vector2(2f, 3f), new Vector2(0f, -9.81f));
+            var sampler = new FixedStepSampler<NoExtraAcceleration>(launch, settings, default);
+            var positions = new Vector2[33];
+            var velocities = new Vector2[33];
+            positions[0] = sampler.Start;
+            int[] sizes = { 4, 16, 32, 32, 32 };
+            int cappedBlocks = 0, closedFormBlocks = 0;
+            foreach (int n in sizes)
+            {
+                Assert.That(sampler.Fill(1, n, positions, velocities), Is.EqualTo(n));
+                var block = new ReadOnlySpan<Vector2>(positions, 0, n + 1);
+                double bound = sampler.BlockBend(block);
+                double worst = 0;
+                for (int k = 1; k < n; k++)
+                {
+                    double dx = ((double)positions[k + 1].X - positions[k].X) - ((double)positions[k].X - positions[k - 1].X);
+                    double dy = ((double)positions[k + 1].Y - positions[k].Y) - ((double)positions[k].Y - positions[k - 1].Y);
+                    worst = Math.Max(worst, Math.Sqrt(dx * dx + dy * dy));
+                }
+                Assert.That(bound, Is.GreaterThanOrEqualTo(worst), $"block of {n}");
+                if (velocities[n].Length() >= 12f * (1 - 1e-6f))
+                {
+                    // at the cap: every step of this block past the first capped one is scaled, so it is measured
+                    Assert.That(bound, Is.EqualTo(BlockSearch.LargestBend(block)), $"block of {n} reaching the cap: measured");
+                    cappedBlocks++;
+                }
+                else
+                {
+                    Assert.That(bound, Is.LessThan(worst * 1.01 + 1e-9), $"block of {n}: the closed form, tight");
+                    closedFormBlocks++;
+                }
+                positions[0] = positions[n];
+            }
+            Assert.That(cappedBlocks, Is.GreaterThan(0), "the flight reaches the cap");
+            Assert.That(closedFormBlocks, Is.GreaterThan(0));
+        }
+
+        [Test]
+        public void LargestBend_OnFloatExactParabolas_IsTight()
+        {
+            // Power-of-two step and gravity, integer start, quarter-unit velocities: the samples carry no rounding, so the
+            // measured bound must exceed the true second difference only by its rounding slack (under 10⁻⁴ of it).
+            var random = new Random(k_Seed);
+            var settings = PredictionSettings.Default;
+            settings.FixedDeltaTime = 1f / 64;
+            for (int run = 0; run < 200; run++)
+            {
+                var launch = new LaunchState(new Vector2(random.Next(-8, 8), random.Next(-8, 8)),
+                    new Vector2(random.Next(-40, 40) / 4f, random.Next(-40, 40) / 4f), new Vector2(0f, -8f));
+                var body = new FixedStepIntegrator(launch, settings);
+                var hook = new NoExtraAcceleration();
+                var samples = new Vector2[33];
+                samples[0] = body.Position;
+                for (int k = 1; k <= 32; k++)
+                {
+                    body.Step(ref hook);
+                    samples[k] = body.Position;
+                }
+                double truth = 8.0 / 64 / 64; // h²·|g|, exact for these samples
+                double measured = BlockSearch.LargestBend(samples);
+                Assert.That(measured, Is.GreaterThanOrEqualTo(truth), $"seed {k_Seed} run {run}");
+                Assert.That((measured - truth) / truth, Is.LessThan(1e-4), $"seed {k_Seed} run {run}: slack of the measured bend");
+            }
         }
 
         [Test]

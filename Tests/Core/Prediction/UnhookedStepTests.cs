@@ -58,6 +58,7 @@ namespace Touchdown.Tests
                 }
                 Assert.That(inside, Is.EqualTo(expectedInside), $"seed {k_Seed} run {run}: samples inside the world");
                 Assert.That(Bits(fast.Position), Is.EqualTo(Bits(reference.Position)), $"seed {k_Seed} run {run}: final state");
+                Assert.That(Bits(fast.Velocity), Is.EqualTo(Bits(reference.Velocity)), $"seed {k_Seed} run {run}: final velocity");
                 Assert.That(fast.StepCount, Is.EqualTo(reference.StepCount), $"seed {k_Seed} run {run}: steps taken");
                 Assert.That(fast.Clamped, Is.EqualTo(reference.Clamped), $"seed {k_Seed} run {run}: cap reached");
             }

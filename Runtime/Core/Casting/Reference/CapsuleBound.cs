@@ -6,8 +6,10 @@ namespace Touchdown
     /// <summary>
     /// Closed-form bounds for <see cref="ReferenceQuery"/>: when a point swept along d first comes within a radius of a segment
     /// (a capsule in configuration space), in float with the radius widened by float noise, so the answer is never later than
-    /// the exact one. Used to cull primitives much smaller than the probe by their bounding disc and to give conservative
-    /// sweeps of round probes their fraction without the general narrow phase.
+    /// the exact one. Used to cull primitives much smaller than the probe by their bounding disc, to stand for, order and
+    /// prune thin subtrees by their bounding capsule (<see cref="SegmentEntry"/>, for a point or a capsule core), to skip
+    /// small segments a capsule core cannot reach by the best hit, and to give conservative sweeps of round probes their
+    /// fraction without the general narrow phase.
     /// </summary>
     internal static class CapsuleBound
     {

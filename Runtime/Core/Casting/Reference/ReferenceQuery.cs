@@ -232,8 +232,8 @@ namespace Touchdown
 
         /// <summary>
         /// When the sweep first reaches <paramref name="node"/>'s subtree, for pruning and ordering: its box grown by the probe's
-        /// reach (a slab test), and for a subtree much smaller than a probe with a 1- or 2-point core also its bounding disc
-        /// (<see cref="CapsuleBound.DiscEntry"/>), which is reached no earlier than anything inside and much later than the box
+        /// reach (a slab test), and for a subtree much smaller than a probe with a 1- or 2-point core also its bounding capsule
+        /// (<see cref="CapsuleBound.SegmentEntry"/>), which is reached no earlier than anything inside and much later than the box
         /// beside a round probe end: under a metre-sized probe, runs of centimetre segments are then swept in the order the
         /// probe really meets them, so the first narrow phases find the contact and the rest are pruned.
         /// </summary>
