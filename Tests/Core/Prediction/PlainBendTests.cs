@@ -53,13 +53,7 @@ namespace Touchdown.Tests
                 Assert.That(body.Clamped, Is.False);
 
                 double bound = body.PlainBend(samples[0], startVelocity, body.Velocity, steps);
-                double worst = 0;
-                for (int k = 1; k < steps; k++)
-                {
-                    double dx = ((double)samples[k + 1].X - samples[k].X) - ((double)samples[k].X - samples[k - 1].X);
-                    double dy = ((double)samples[k + 1].Y - samples[k].Y) - ((double)samples[k].Y - samples[k - 1].Y);
-                    worst = Math.Max(worst, Math.Sqrt(dx * dx + dy * dy));
-                }
+                double worst = LargestSecondDifference(samples);
                 Assert.That(bound, Is.GreaterThanOrEqualTo(worst), $"seed {k_Seed} run {run}: steps {steps}, h {settings.FixedDeltaTime:R}, start {position}, velocity {velocity}, gravity {g}");
                 if (worst > 0)
                     tightest = Math.Min(tightest, bound / worst);
@@ -91,13 +85,7 @@ namespace Touchdown.Tests
                 Assert.That(sampler.Fill(1, n, positions, velocities), Is.EqualTo(n));
                 var block = new ReadOnlySpan<Vector2>(positions, 0, n + 1);
                 double bound = sampler.BlockBend(block);
-                double worst = 0;
-                for (int k = 1; k < n; k++)
-                {
-                    double dx = ((double)positions[k + 1].X - positions[k].X) - ((double)positions[k].X - positions[k - 1].X);
-                    double dy = ((double)positions[k + 1].Y - positions[k].Y) - ((double)positions[k].Y - positions[k - 1].Y);
-                    worst = Math.Max(worst, Math.Sqrt(dx * dx + dy * dy));
-                }
+                double worst = LargestSecondDifference(block);
                 Assert.That(bound, Is.GreaterThanOrEqualTo(worst), $"block of {n}");
                 if (velocities[n].Length() >= 12f * (1 - 1e-6f))
                 {
@@ -172,6 +160,19 @@ namespace Touchdown.Tests
             against.FallGravityMultiplier = -1f;
             Assert.That(new FixedStepIntegrator(undamped, against).HasPlainRecurrence, Is.False, "fall multiplier against gravity");
             Assert.That(new FixedStepIntegrator(undamped, PredictionSettings.Default).HasPlainRecurrence, Is.True);
+        }
+
+        /// <summary>max |x_{k+1} − 2·x_k + x_{k−1}| of float samples, in double (differences of floats are exact there).</summary>
+        static double LargestSecondDifference(ReadOnlySpan<Vector2> samples)
+        {
+            double worst = 0;
+            for (int k = 1; k + 1 < samples.Length; k++)
+            {
+                double dx = ((double)samples[k + 1].X - samples[k].X) - ((double)samples[k].X - samples[k - 1].X);
+                double dy = ((double)samples[k + 1].Y - samples[k].Y) - ((double)samples[k].Y - samples[k - 1].Y);
+                worst = Math.Max(worst, Math.Sqrt(dx * dx + dy * dy));
+            }
+            return worst;
         }
     }
 }
