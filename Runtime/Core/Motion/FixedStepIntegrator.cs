@@ -72,30 +72,41 @@ namespace Touchdown
         public bool HasPlainRecurrence => m_Plain;
 
         /// <summary>
-        /// A bound on |x_{k+1} − 2·x_k + x_{k−1}| over a run of <paramref name="steps"/> plain steps (<see cref="HasPlainRecurrence"/>,
-        /// no hook, no cap) from <paramref name="start"/>, entered with velocity <paramref name="startVelocity"/> and left with
-        /// <paramref name="endVelocity"/>, taken from the recurrence instead of the samples.
+        /// How a run of <paramref name="steps"/> plain steps (<see cref="HasPlainRecurrence"/>, no hook, no cap) from
+        /// <paramref name="start"/>, entered with velocity <paramref name="startVelocity"/> and left with
+        /// <paramref name="endVelocity"/>, bends (<see cref="PathBend"/>), taken from the recurrence instead of the samples.
         /// <para>
         /// In float, with u = 2⁻²⁴ per rounding and per component: x_{k+1} = x_k + fl(h·v_{k+1}) + r (|r| ≤ u·|x_{k+1}|), the
         /// product off h·v_{k+1} by at most u·h·|v_{k+1}|, and v_{k+1} = v_k + fl(h·a) + s (|s| ≤ u·|v_{k+1}|, |fl(h·a)| ≤ h·|a|·(1 + u);
         /// the damping factor is 1 and the zero hook adds nothing, both exact). So the second difference is h·fl(h·a) plus
-        /// at most u·(h·(2·|v_{k+1}| + |v_k|) + |x_{k+1}| + |x_k|), in 1-norms for the error vector: at most
+        /// at most R = u·(h·(2·|v_{k+1}| + |v_k|) + |x_{k+1}| + |x_k|), in 1-norms for the error vector: at most
         /// h²·A·(1 + u) + u·(3·h·V + 2·X) with A the larger acceleration, V ≥ every |v|₁ and X ≥ every |x|₁ of the run.
         /// V is the larger end speed plus one step's change (|v| is largest at an end, up to rounding), X the start plus the
-        /// run's travel. The bound is returned with slack 2⁻¹⁹ on the first term and 4u on the second: more than the float
+        /// run's travel. The size is returned with slack 2⁻¹⁹ on the first term and 4u on the second: more than the float
         /// rounding of the bound and of its later use (<see cref="BlockSearch.LargestBend"/> carries the same). A product
         /// that underflows (a subnormal h·a) is off by at most 2⁻¹⁴⁹ absolutely, far below the 10⁻⁶ every conservative
         /// inflation adds on top (<see cref="BlockSearch"/>).
         /// </para>
+        /// <para>
+        /// Direction: a is the rise or the fall acceleration, both g times a multiplier ≥ 0 rounded to float, so
+        /// a = λ·a_max + (at most 2u·|a_max|₁) with λ in [0, 1] and a_max the longer of the two; h·fl(h·a) is h²·a within
+        /// u·h²·|a|₁. The axis is h²·a_max rounded to float (u·h²·|a_max|₁ more) and the spread R plus 8u·h²·|a_max|₁.
+        /// </para>
         /// </summary>
-        public double PlainBend(Vector2 start, Vector2 startVelocity, Vector2 endVelocity, int steps)
+        public PathBend PlainBend(Vector2 start, Vector2 startVelocity, Vector2 endVelocity, int steps)
         {
             double h = m_Step;
             double speed = System.Math.Max(LengthL1(startVelocity), LengthL1(endVelocity)) + h * m_MaxAccelerationL1;
             double reach = LengthL1(start) + (steps + 1) * h * speed;
             const double firstSlack = 1.0 + 1.0 / (1 << 19);
             const double roundingSlack = 1.0 / (1 << 22);
-            return h * h * m_MaxAcceleration * firstSlack + roundingSlack * (3.0 * h * speed + 2.0 * reach);
+            double rounding = roundingSlack * (3.0 * h * speed + 2.0 * reach);
+            Vector2 longer = Length(m_RiseAcceleration) >= Length(m_FallAcceleration) ? m_RiseAcceleration : m_FallAcceleration;
+            var axis = new Vector2((float)(h * h * longer.X), (float)(h * h * longer.Y));
+            return new PathBend(
+                h * h * m_MaxAcceleration * firstSlack + rounding,
+                axis,
+                rounding + 2.0 * roundingSlack * h * h * m_MaxAccelerationL1);
         }
 
         /// <summary>

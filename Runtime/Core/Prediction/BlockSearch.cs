@@ -24,8 +24,8 @@ namespace Touchdown
 
         public AnalyticTrajectory Curve;
 
-        /// <summary>Polyline (fixed-step) blocks: the largest |x_{k+1} − 2·x_k + x_{k−1}| over the block's samples (<see cref="BlockSearch.LargestBend"/>).</summary>
-        public double Bend;
+        /// <summary>Polyline (fixed-step) blocks: how the block's samples bend, from their second differences (<see cref="PathBend"/>).</summary>
+        public PathBend Bend;
         public float Tolerance;
 
         /// <summary>Fixed-step model: a segment's exact hit becomes a contact only by the engine's rules (<see cref="EngineContact"/>).</summary>
@@ -117,11 +117,12 @@ namespace Touchdown
 
             if (probe)
             {
+                Vector2 from = block.Positions[lo], to = block.Positions[hi];
                 float inflation = block.Skin + Widen(block.OnCurve
-                    ? CurveInflation(block.Curve, block.StartTime + lo * block.Step, block.StartTime + hi * block.Step)
-                    : PolylineBound(block.Bend, hi - lo));
+                    ? CurveSweep(block.Curve, block.StartTime + lo * block.Step, block.StartTime + hi * block.Step, from, to, out from, out to)
+                    : block.Bend.SpanSweep(hi - lo, from, to, out from, out to));
                 block.Casts++;
-                if (!caster.Cast(new SweepQuery(block.Positions[lo], block.Positions[hi], inflation, true,
+                if (!caster.Cast(new SweepQuery(from, to, inflation, true,
                     (float)(block.StartTime + lo * block.Step), (float)(block.StartTime + hi * block.Step)), out CastHit reach))
                 {
                     segment = -1;
@@ -141,7 +142,7 @@ namespace Touchdown
 
                 // Nothing lies within the inflated sweep before the chord parameter the conservative hit reports, so every
                 // segment wholly covered by chord parameters below it is clear: resume at the first one that may touch.
-                int first = FirstReachable(ref block, lo, hi, reach.Fraction);
+                int first = FirstReachable(ref block, lo, hi, from, to, reach.Fraction);
                 if (GuessContact(ref block, first, hi, reach, inflation, out int guess))
                 {
                     // Segments first..guess−1 (one span, cast conservatively, or nothing), then the guessed segment exactly,
@@ -157,7 +158,7 @@ namespace Touchdown
                         if (earlier)
                             return true;
                     }
-                    if (FirstHit(ref caster, ref block, guess, guess + 1, true, out segment, out hit, out hitTime))
+                    if (GuessedSegment(ref caster, ref block, guess, out segment, out hit, out hitTime))
                         return true;
                     return guess + 1 < hi && FirstHit(ref caster, ref block, guess + 1, hi, true, out segment, out hit, out hitTime);
                 }
@@ -171,15 +172,16 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// The first segment of lo..hi−1 that the inflated chord sweep may touch, given that it touches nothing below chord
-        /// parameter <paramref name="fraction"/>. Each path point lies within the inflation of a chord point: for a curve, the
-        /// chord point of the same time (parameter k/n for sample k, in between for the curve between samples); for a
-        /// polyline, its closest chord point, whose parameter varies monotonically along each segment. A segment whose end
+        /// The first segment of lo..hi−1 that the inflated sweep of the chord <paramref name="from"/> → <paramref name="to"/> may
+        /// touch, given that it touches nothing below chord parameter <paramref name="fraction"/>. Each path point lies within
+        /// the inflation of a chord point: for a curve, the chord point of the same time (parameter k/n for sample k, in
+        /// between for the curve between samples); for a polyline, of the same parameter too (<see cref="PathBend.SpanSweep"/>),
+        /// so also of its closest chord point, whose parameter varies monotonically along each segment. A segment whose end
         /// parameters are both below the fraction is covered by clear sweep and skipped. A fraction of 0, NaN, or a caster
         /// that reports a later fraction than the true first contact would break this: <see cref="SweepQuery"/> requires a
         /// conservative hit's fraction to be at most the first contact's.
         /// </summary>
-        static int FirstReachable(ref SearchBlock block, int lo, int hi, float fraction)
+        static int FirstReachable(ref SearchBlock block, int lo, int hi, Vector2 from, Vector2 to, float fraction)
         {
             if (!(fraction > k_SkipMargin))
                 return lo;
@@ -198,8 +200,8 @@ namespace Touchdown
                 return hi - 1;
             }
 
-            Vector2 a = points[lo];
-            Vector2 ab = points[hi] - a;
+            Vector2 a = from;
+            Vector2 ab = to - a;
             float lengthSquared = ab.LengthSquared();
             if (!(lengthSquared > 0f))
                 return lo; // a polyline that returns to its start: every point's closest chord point is the start itself
@@ -247,6 +249,21 @@ namespace Touchdown
             return false;
         }
 
+        /// <summary>
+        /// The guessed segment k, every segment before it proven clear: a fixed-step search in continuous mode asks the
+        /// engine's time-of-impact question first (<see cref="EngineContact.ResolveExpected"/>), since that is where the
+        /// contact most likely registers; otherwise the segment is searched like any other. The launch segment is excluded
+        /// (its start may lie within the skin, which only the skin cast reports).
+        /// </summary>
+        static bool GuessedSegment<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out int segment, out CastHit hit, out float hitTime)
+            where TCaster : ISegmentCaster
+        {
+            if (!block.EngineRule || block.Detection != CollisionDetection.Continuous || block.StepBase + k == 0)
+                return FirstHit(ref caster, ref block, k, k + 1, true, out segment, out hit, out hitTime);
+            segment = k;
+            return EngineContact.ResolveExpected(ref caster, ref block, k, out hit, out hitTime);
+        }
+
         /// <summary>Casts segment k → k+1 exactly, or refines it against the curve.</summary>
         static bool CastSegment<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime)
             where TCaster : ISegmentCaster
@@ -260,7 +277,7 @@ namespace Touchdown
 
         /// <summary>
         /// Analytic refinement of the curve between ta and tb. The chord sits at most s = |a|·(tb−ta)²/8 from the curve
-        /// (the sagitta). While s exceeds the tolerance, a chord cast inflated by s (and the samples' rounding, <see cref="CurveInflation"/>) decides whether the curve can touch
+        /// (the sagitta). While s exceeds the tolerance, a chord cast inflated by s (and the samples' rounding, <see cref="CurveSweep"/>) decides whether the curve can touch
         /// anything here at all (a corner only the chord cuts is rejected), then the interval is halved, earlier half first.
         /// Once s is within tolerance the chord is cast exactly. A chord s away from the curve meets a surface crossed at
         /// incidence θ up to s / sin θ away from the curve's contact, along the surface; sin θ = |n·d̂| for the unit chord
@@ -277,7 +294,8 @@ namespace Touchdown
             if (sagitta > block.Tolerance && canDescend)
             {
                 block.Casts++;
-                if (!caster.Cast(new SweepQuery(pa, pb, Widen(CurveInflation(block.Curve, ta, tb)), true, (float)ta, (float)tb), out hit))
+                float inflation = Widen(CurveSweep(block.Curve, ta, tb, pa, pb, out Vector2 from, out Vector2 to));
+                if (!caster.Cast(new SweepQuery(from, to, inflation, true, (float)ta, (float)tb), out hit))
                 {
                     hitTime = 0f;
                     return false;
@@ -342,6 +360,41 @@ namespace Touchdown
             (float)((double)CurveBound(curve.MaxAcceleration, tb - ta) + k_CurveRounding * RoundingScale(curve, tb));
 
         /// <summary>
+        /// The conservative sweep of the curve from time ta (at <paramref name="pa"/>) to tb (at <paramref name="pb"/>): the chord
+        /// to cast (<paramref name="from"/> → <paramref name="to"/>) and its inflation beyond the skin. Centred on the chord it is
+        /// <see cref="CurveInflation"/>. But the curve bends one way only: its acceleration always points along gravity's
+        /// <see cref="ControllerGravity.Down"/> with a size between 0 and |a| (plain gravity, or a rise or fall multiplier, all
+        /// ≥ 0, or none past the terminal speed), so its distance from the chord point of the same time is
+        /// −Down·∫G(t, s)·α(s) ds with the Green's function G ≥ 0 of the interval (∫G ds = (t − ta)·(tb − t)/2 ≤ T²/8): a point
+        /// of the segment from 0 to −Down·|a|·T²/8. The chord shifted by half of that, against gravity, holds the curve within
+        /// half the bound, plus the same sample rounding, a 2⁻²⁰ share of the bound for the float direction and the bound's
+        /// own rounding, and the rounding of the shifted ends (2⁻²² of their coordinates). The narrower of the two is returned.
+        /// </summary>
+        static float CurveSweep(in AnalyticTrajectory curve, double ta, double tb, Vector2 pa, Vector2 pb, out Vector2 from, out Vector2 to)
+        {
+            const double directionSlack = 0.5 + 1.0 / (1 << 20);
+            const double shiftRounding = 1.0 / (1 << 22);
+            double bound = CurveBound(curve.MaxAcceleration, tb - ta);
+            double rounding = k_CurveRounding * RoundingScale(curve, tb);
+            float centred = CurveInflation(curve, ta, tb);
+            from = pa;
+            to = pb;
+            Vector2 down = curve.Gravity.Down;
+            if (!(bound > 0.0) || down == Vector2.Zero)
+                return centred;
+            var shift = new Vector2((float)(-0.5 * bound * down.X), (float)(-0.5 * bound * down.Y));
+            double ends = Math.Max(LengthL1(pa), LengthL1(pb)) + 2.0 * LengthL1(shift);
+            double oneSided = bound * directionSlack + rounding + shiftRounding * ends;
+            if (!(oneSided < centred))
+                return centred;
+            from = pa + shift;
+            to = pb + shift;
+            return (float)oneSided;
+        }
+
+        static double LengthL1(Vector2 v) => Math.Abs((double)v.X) + Math.Abs((double)v.Y);
+
+        /// <summary>
         /// |x0|₁ + |v0|₁·t + |a|·t², a bound on the size of the terms summed for the curve's position up to time t (with
         /// controller gravity, the distance along gravity is at most |u0|·t + |a|·t²/2 and the part across it |v0|·t).
         /// </summary>
@@ -386,14 +439,44 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// A bound on the distance of a polyline of n segments from its chord, given that no second difference of its
-        /// vertices exceeds <paramref name="bend"/> (M). The deviation e_k = x_k − (x_0 + (k/n)·(x_n − x_0)) of vertex k from
-        /// the chord point at parameter k/n vanishes at both ends and has the same second differences as x, so
-        /// e_k = −Σ_j G(k, j)·Δ²x_j with the discrete Green's function G ≥ 0, Σ_j G(k, j) = k·(n − k)/2; hence
-        /// |e_k| ≤ M·k·(n − k)/2 ≤ M·⌊n²/4⌋/2 (the discrete form of |a|·T²/8). The chord point lies on the chord, and distance
-        /// to the chord is convex along each polyline segment, so the vertices bound the whole polyline. Exact for a parabola
-        /// (plain gravity): M·⌊n²/4⌋/2 is then its farthest vertex.
+        /// How the samples bend (<see cref="PathBend"/>), measured from them: the size is <see cref="LargestBend"/>, the axis the
+        /// longest second difference, the spread the farthest any second difference lies from the segment 0 → axis (in
+        /// double, from the float differences) plus the same rounding allowance per sample as <see cref="LargestBend"/>'s.
+        /// Damping, a terminal speed or a hook turn the second differences; the spread then says how far, and
+        /// <see cref="PathBend.SpanSweep"/> keeps a sweep centred when a shifted one would be no narrower.
         /// </summary>
-        static float PolylineBound(double bend, int n) => (float)(bend * (n * n / 4) * 0.5);
+        internal static PathBend MeasuredBend(ReadOnlySpan<Vector2> points)
+        {
+            double size = LargestBend(points);
+            if (points.Length < 3)
+                return PathBend.OfSize(size);
+            const double slack = 1.0 / (1 << 22);
+            Vector2 axis = default;
+            float longest = -1f;
+            for (int k = 1; k + 1 < points.Length; k++)
+            {
+                Vector2 d = points[k + 1] - points[k] - (points[k] - points[k - 1]);
+                float squared = d.X * d.X + d.Y * d.Y;
+                if (squared > longest)
+                {
+                    longest = squared;
+                    axis = d;
+                }
+            }
+
+            double ax = axis.X, ay = axis.Y, axisSquared = ax * ax + ay * ay;
+            double spread = 0.0;
+            for (int k = 1; k + 1 < points.Length; k++)
+            {
+                Vector2 after = points[k + 1] - points[k];
+                Vector2 before = points[k] - points[k - 1];
+                Vector2 d = after - before;
+                double along = axisSquared > 0.0 ? Math.Min(Math.Max((d.X * ax + d.Y * ay) / axisSquared, 0.0), 1.0) : 0.0;
+                double rx = d.X - along * ax, ry = d.Y - along * ay;
+                double rounding = slack * (Math.Abs(d.X) + Math.Abs(d.Y) + Math.Abs(after.X) + Math.Abs(after.Y) + Math.Abs(before.X) + Math.Abs(before.Y));
+                spread = Math.Max(spread, Math.Sqrt(rx * rx + ry * ry) + rounding);
+            }
+            return new PathBend(size, axis, spread);
+        }
     }
 }

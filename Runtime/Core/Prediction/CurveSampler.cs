@@ -40,6 +40,6 @@ namespace Touchdown
         }
 
         /// <summary>Unused: curve blocks are inflated by the curve's own bound (<see cref="SearchBlock.OnCurve"/>).</summary>
-        public double BlockBend(ReadOnlySpan<Vector2> positions) => 0.0;
+        public PathBend BlockBend(ReadOnlySpan<Vector2> positions) => default;
     }
 }

@@ -67,41 +67,99 @@ namespace Touchdown
             block.TimeOfImpact = false;
             if (hit.StartedInside)
                 return true; // already within the skin at sample k: registered there (at the launch: StartedInside)
+            if (block.Detection == CollisionDetection.Continuous && TimeOfImpact(ref caster, ref block, k, out CastHit impact, out float impactTime))
+            {
+                hit = impact;
+                hitTime = impactTime;
+                return true;
+            }
+            return NextCollide(ref caster, ref block, k, ref hit, ref hitTime);
+        }
 
+        /// <summary>
+        /// <see cref="Resolve"/> for a segment where the contact is expected (a conservative hit's plane pointed to it) and
+        /// whose start is known to lie outside the skin (every earlier segment was proven clear, and it is not the launch):
+        /// continuous mode asks the time-of-impact question first, which settles most contacts in one cast, and casts the
+        /// skin only when it finds none. Same answers as the skin cast followed by <see cref="Resolve"/> (the contact of a TOI
+        /// event is taken from the TOI cast alone); one cast fewer for a TOI contact, one more when the segment is clear.
+        /// </summary>
+        internal static bool ResolveExpected<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime)
+            where TCaster : ISegmentCaster
+        {
+            block.Delay = 0;
+            block.TimeOfImpact = false;
+            if (TimeOfImpact(ref caster, ref block, k, out hit, out hitTime))
+                return true;
+            double ta = block.StartTime + k * block.Step;
+            block.Casts++;
+            if (!caster.Cast(new SweepQuery(block.Positions[k], block.Positions[k + 1], block.Skin, false, (float)ta, (float)(ta + block.Step)), out hit))
+            {
+                hitTime = 0f;
+                return false;
+            }
+            float fraction = hit.Fraction >= 0f ? Math.Min(hit.Fraction, 1f) : 0f;
+            hitTime = (float)(ta + fraction * block.Step);
+            if (hit.StartedInside)
+                return true;
+            return NextCollide(ref caster, ref block, k, ref hit, ref hitTime);
+        }
+
+        /// <summary>
+        /// The TOI phase of step k + 1 (continuous mode): one cast of segment <paramref name="k"/> with the probe widened to
+        /// T − tolerance. When it hits, the engine stops the body where the separation is T, which lies `tolerance` earlier
+        /// along the approach: the separation falls at the rate −d·n along the segment d towards the hit's normal n (exact
+        /// against a flat surface, the tangent of the distance elsewhere), so the stop is tolerance/(−d·n) of the segment
+        /// before the hit, but never more than tolerance/(S − T + tolerance) of the way back to the segment's start, which lies
+        /// outside the skin S (the separation cannot have fallen from S to T − tolerance in less). This is measured in the
+        /// surface's own frame (a moving surface included, the casts being timed). The contact point slides back with the
+        /// body, along the surface. A start already within T − tolerance is no TOI event of this step.
+        /// </summary>
+        static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime)
+            where TCaster : ISegmentCaster
+        {
             Vector2 a = block.Positions[k];
             Vector2 b = block.Positions[k + 1];
             double ta = block.StartTime + k * block.Step;
-            if (block.Detection == CollisionDetection.Continuous)
+            float target = ToiSeparation(block.Skin);
+            float tolerance = Math.Min(k_ToiTolerance, target);
+            block.Casts++;
+            if (!caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact)
+                || impact.StartedInside)
             {
-                float target = ToiSeparation(block.Skin);
-                float tolerance = Math.Min(k_ToiTolerance, target);
-                block.Casts++;
-                if (caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact))
-                {
-                    // The sweep gets within T − tolerance: the TOI phase stops the body where the separation is T, which
-                    // lies `tolerance` earlier along the approach. Within the step the separation falls linearly, from S at
-                    // the skin cast's entry fraction to T − tolerance at this cast's, so that is back by tolerance/(S − T +
-                    // tolerance) of the way between them: in the surface's own frame (a moving surface included, the
-                    // casts being timed), and never before the entry, however grazing the approach.
-                    // The contact point slides back with the body, along the surface.
-                    Vector2 d = b - a;
-                    float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
-                    float entry = hit.Fraction >= 0f ? Math.Min(hit.Fraction, reached) : 0f;
-                    float span = block.Skin - target + tolerance; // 0 without a skin: then T = tolerance = 0 and the cast's hit stands
-                    float fraction = span > 0f ? reached - (reached - entry) * (tolerance / span) : reached;
-                    Vector2 back = (fraction - reached) * d;
-                    Vector2 point = impact.Point + back - Vector2.Dot(back, impact.Normal) * impact.Normal;
-                    hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
-                    hitTime = (float)(ta + fraction * block.Step);
-                    block.TimeOfImpact = true;
-                    return true;
-                }
+                hit = default;
+                hitTime = 0f;
+                return false;
             }
 
-            // No TOI event in this step (or discrete mode): the collide phase of the next step sees pose k + 1.
+            Vector2 d = b - a;
+            float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
+            float span = block.Skin - target + tolerance; // 0 without a skin: then T = tolerance = 0 and the cast's hit stands
+            float fraction = reached;
+            if (span > 0f)
+            {
+                float normalLength = impact.Normal.Length();
+                float closing = normalLength > 0f ? -Vector2.Dot(d, impact.Normal) / normalLength : 0f;
+                float atMost = reached * (tolerance / span);
+                float back = closing > 0f ? Math.Min(tolerance / closing, atMost) : atMost;
+                fraction = reached - (back >= 0f ? back : 0f);
+            }
+            Vector2 shift = (fraction - reached) * d;
+            Vector2 point = impact.Point + shift - Vector2.Dot(shift, impact.Normal) * impact.Normal;
+            hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
+            hitTime = (float)(ta + fraction * block.Step);
+            block.TimeOfImpact = true;
+            return true;
+        }
+
+        /// <summary>No TOI event in segment <paramref name="k"/> (or discrete mode): the collide phase of the next step sees pose k + 1, one cast.</summary>
+        static bool NextCollide<TCaster>(ref TCaster caster, ref SearchBlock block, int k, ref CastHit hit, ref float hitTime)
+            where TCaster : ISegmentCaster
+        {
             if (block.StepBase + k + 2 > block.LastStep)
                 return false;
             block.Casts++;
+            Vector2 b = block.Positions[k + 1];
+            double ta = block.StartTime + k * block.Step;
             float tb = (float)(ta + block.Step); // the pose after step k + 1, where the next collide phase sees the body
             if (!caster.Cast(new SweepQuery(b, b, block.Skin, false, tb, tb), out CastHit pose))
                 return false;

@@ -55,15 +55,15 @@ namespace Touchdown
 
         /// <summary>
         /// The bend of the block just sampled: from the recurrence when its steps were plain (no hook, see
-        /// <see cref="FixedStepIntegrator.PlainBend"/>), else measured from the samples (<see cref="BlockSearch.LargestBend"/>).
+        /// <see cref="FixedStepIntegrator.PlainBend"/>), else measured from the samples (<see cref="BlockSearch.MeasuredBend"/>).
         /// </summary>
-        public double BlockBend(ReadOnlySpan<Vector2> positions)
+        public PathBend BlockBend(ReadOnlySpan<Vector2> positions)
         {
             Vector2 startVelocity = m_BlockStartVelocity;
             bool plain = typeof(THook) == typeof(NoExtraAcceleration) && m_Body.HasPlainRecurrence && !m_Body.Clamped;
             m_BlockStartVelocity = m_Body.Velocity;
             m_Body.Clamped = false;
-            return plain ? m_Body.PlainBend(positions[0], startVelocity, m_BlockStartVelocity, positions.Length - 1) : BlockSearch.LargestBend(positions);
+            return plain ? m_Body.PlainBend(positions[0], startVelocity, m_BlockStartVelocity, positions.Length - 1) : BlockSearch.MeasuredBend(positions);
         }
     }
 }

@@ -36,8 +36,8 @@ namespace Touchdown
 
         /// <summary>
         /// Called once after each block is sampled, with its samples <paramref name="positions"/>[0..n] (sample 0 the previous
-        /// block's last): a bound on their second differences |x_{k+1} − 2·x_k + x_{k−1}| (<see cref="SearchBlock.Bend"/>).
+        /// block's last): how their second differences x_{k+1} − 2·x_k + x_{k−1} are bounded (<see cref="SearchBlock.Bend"/>).
         /// </summary>
-        double BlockBend(ReadOnlySpan<Vector2> positions);
+        PathBend BlockBend(ReadOnlySpan<Vector2> positions);
     }
 }

@@ -5,23 +5,14 @@ namespace Touchdown
 {
     public static partial class LandingSolver
     {
-        /// <summary>Samples generated per block; conservative spans never cover more segments than this.</summary>
+        /// <summary>
+        /// Samples generated per block; conservative spans never cover more segments than this. Every block has this size,
+        /// the first included: its conservative sweep bulges only against gravity (<see cref="PathBend"/>), so it stays narrow
+        /// enough that a prediction starting in the air usually spends one cast on its first 32 steps. A body that starts
+        /// within reach of a surface (jumping off the ground) makes that cast hit at once; its first step is then cast exactly
+        /// and the rest of the block probed from there (<see cref="BlockSearch.FirstHit"/>).
+        /// </summary>
         internal const int k_MaxBlock = 32;
-
-        /// <summary>
-        /// Segments in the first block: four, cast conservatively like any block, so a prediction that starts in the air
-        /// (most of them: a predictor predicts every step of a flight) spends no cast on a single first step. A body that
-        /// starts within reach of a surface (jumping off the ground) makes that cast hit at once; its first step is then
-        /// cast exactly and the rest of the block probed from there (<see cref="BlockSearch.FirstHit"/>). Blocks grow by
-        /// <see cref="k_Growth"/> after each clear block.
-        /// </summary>
-        internal const int k_FirstBlock = 4;
-
-        /// <summary>
-        /// Growth of the block after a clear one: 4, 16, 32 segments reach full blocks in two casts (doubling takes
-        /// three), while a false alarm in the fourfold larger block still costs only the casts after its hit's fraction.
-        /// </summary>
-        internal const int k_Growth = 4;
 
         /// <summary>Casts allowed for refining hit segments in one prediction, beyond one cast per segment.</summary>
         internal const int k_RefinementBudget = PredictionLimits.MaxRefinementCasts;
@@ -70,8 +61,7 @@ namespace Touchdown
         }
 
         /// <summary>
-        /// The block loop of every model: take up to <paramref name="maxBlock"/> samples ahead (starting with
-        /// <see cref="k_FirstBlock"/> and growing by <see cref="k_Growth"/> after each clear block), let <see cref="BlockSearch.FirstHit"/> find the
+        /// The block loop of every model: take up to <paramref name="maxBlock"/> samples ahead, let <see cref="BlockSearch.FirstHit"/> find the
         /// earliest contact among them, and write the path up to it. Samples past the world's limits end the search.
         /// <paramref name="setup"/> holds the model's search settings (its samples are ignored).
         /// </summary>
@@ -87,11 +77,10 @@ namespace Touchdown
             positions[0] = sampler.Start;
             int steps = block.LastStep;
             int done = 0;
-            int size = Math.Min(k_FirstBlock, maxBlock);
 
             while (done < steps)
             {
-                int n = Math.Min(size, steps - done);
+                int n = Math.Min(maxBlock, steps - done);
                 int inside = sampler.Fill(done + 1, n, positions, velocities);
                 bool leftWorld = inside < n;
                 n = inside;
@@ -122,7 +111,6 @@ namespace Touchdown
                     return LandingResult.Without(LandingStatus.LeftWorld, block.Casts);
                 done += n;
                 positions[0] = positions[n]; // the next block starts where this one ended
-                size = Math.Min(k_Growth * size, maxBlock);
             }
             return LandingResult.Without(LandingStatus.NoLanding, block.Casts);
         }

@@ -123,7 +123,7 @@ namespace Touchdown.Tests
         {
             var random = new Random(k_Seed);
             var failures = new List<string>();
-            int queries = 0;
+            int queries = 0, shifted = 0;
             double tightest = double.PositiveInfinity;
             for (int scene = 0; scene < k_Scenes; scene++)
             {
@@ -146,7 +146,13 @@ namespace Touchdown.Tests
                 {
                     queries++;
                     int lo = (int)Math.Round(q.StartTime / step), hi = (int)Math.Round(q.EndTime / step);
-                    Assert.That(samples[lo] == q.Start && samples[hi] == q.End, Is.True, $"seed {k_Seed} scene {scene}: chord ends are samples {lo}, {hi}");
+                    // The chord is the span's samples, or both shifted by one vector towards where the path bulges
+                    // (PathBend.SpanSweep): the same at both ends up to the rounding of the shifted ends.
+                    Vector2 shift = q.Start - samples[lo], shiftAtEnd = q.End - samples[hi];
+                    double endScale = Math.Abs(samples[hi].X) + Math.Abs(samples[hi].Y) + Math.Abs(shift.X) + Math.Abs(shift.Y);
+                    Assert.That((shiftAtEnd - shift).Length(), Is.LessThanOrEqualTo(4e-7 * endScale), $"seed {k_Seed} scene {scene}: one shift for samples {lo}, {hi}");
+                    if (shift != Vector2.Zero)
+                        shifted++;
                     double deviation = 0;
                     for (int k = lo; k <= hi; k++)
                         deviation = Math.Max(deviation, Distance(samples[k].X, samples[k].Y, q.Start, q.End));
@@ -164,6 +170,7 @@ namespace Touchdown.Tests
             // rounding of positions of a few units is under 3·10⁻³ of h²·|g| there), so any inflation thinner than the bound
             // fails above.
             Assert.That(tightest, Is.LessThan(3e-3), $"seed {k_Seed}: closest relative slack of a float-exact parabola (an inflation wider than the bound needs no longer meets it)");
+            Assert.That(shifted, Is.GreaterThan(queries / 2), $"seed {k_Seed}: most sweeps are one-sided (a shifted chord), so those are what is checked");
         }
 
         [Test]

@@ -52,7 +52,7 @@ namespace Touchdown.Tests
                 }
                 Assert.That(body.Clamped, Is.False);
 
-                double bound = body.PlainBend(samples[0], startVelocity, body.Velocity, steps);
+                double bound = body.PlainBend(samples[0], startVelocity, body.Velocity, steps).Size;
                 double worst = LargestSecondDifference(samples);
                 Assert.That(bound, Is.GreaterThanOrEqualTo(worst), $"seed {k_Seed} run {run}: steps {steps}, h {settings.FixedDeltaTime:R}, start {position}, velocity {velocity}, gravity {g}");
                 if (worst > 0)
@@ -67,7 +67,7 @@ namespace Touchdown.Tests
         [Test]
         public void BlockBend_AcrossBlocks_BoundsEachBlock_AndMeasuresBlocksWhereTheCapActs()
         {
-            // The sampler as the search drives it: blocks of 4, 16, 32, 32, 32 steps, each block's sample 0 the last one's end,
+            // The sampler as the search drives it: blocks of 32 steps (and shorter ones, as at the window's end), each block's sample 0 the last one's end,
             // the start velocity carried over and the cap flag cleared per block. The cap (12 m/s) is first reached about
             // 1.5 s in: the block where a step is scaled to it is measured from its samples, every other block takes the
             // closed form, which is then within a percent of the truth at these coordinates.
@@ -84,7 +84,7 @@ namespace Touchdown.Tests
             {
                 Assert.That(sampler.Fill(1, n, positions, velocities), Is.EqualTo(n));
                 var block = new ReadOnlySpan<Vector2>(positions, 0, n + 1);
-                double bound = sampler.BlockBend(block);
+                double bound = sampler.BlockBend(block).Size;
                 double worst = LargestSecondDifference(block);
                 Assert.That(bound, Is.GreaterThanOrEqualTo(worst), $"block of {n}");
                 if (velocities[n].Length() >= 12f * (1 - 1e-6f))

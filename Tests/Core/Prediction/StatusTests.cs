@@ -43,13 +43,13 @@ namespace Touchdown.Tests
 
         /// <summary>
         /// Casts an empty world costs by the documented block schedule (Documentation~/how-it-works.md, "Casting less"):
-        /// blocks of 4, 16, … steps (each clear block four times the last) capped at 32, the last one cut to the window, and one cast per clear block (a
-        /// one-step block is its own exact cast). Counted here from that rule, not from the solver.
+        /// blocks of 32 steps, the last one cut to the window, and one cast per clear block (a one-step block is its own
+        /// exact cast). Counted here from that rule, not from the solver.
         /// </summary>
         static int ClearBlocks(int steps)
         {
             int blocks = 0;
-            for (int done = 0, size = 4; done < steps; size = Math.Min(4 * size, 32))
+            for (int done = 0, size = 32; done < steps;)
             {
                 done += Math.Min(size, steps - done);
                 blocks++;
@@ -59,14 +59,15 @@ namespace Touchdown.Tests
 
         [TestCase(MotionModel.FixedStep, 1, 1)]
         [TestCase(MotionModel.FixedStep, 3, 1)]
-        [TestCase(MotionModel.FixedStep, 5, 2)]
-        [TestCase(MotionModel.FixedStep, 50, 3)]
-        [TestCase(MotionModel.FixedStep, 500, 17)]
-        [TestCase(MotionModel.Analytic, 50, 3)]
-        [TestCase(MotionModel.Analytic, 500, 17)]
+        [TestCase(MotionModel.FixedStep, 32, 1)]
+        [TestCase(MotionModel.FixedStep, 33, 2)]
+        [TestCase(MotionModel.FixedStep, 50, 2)]
+        [TestCase(MotionModel.FixedStep, 500, 16)]
+        [TestCase(MotionModel.Analytic, 50, 2)]
+        [TestCase(MotionModel.Analytic, 500, 16)]
         public void EmptyWorld_IsNoLandingAfterOneCastPerBlock(MotionModel model, int steps, int blocks)
         {
-            Assert.That(ClearBlocks(steps), Is.EqualTo(blocks), "the schedule itself: 4+16 = 20 steps in two blocks, then 32 a block");
+            Assert.That(ClearBlocks(steps), Is.EqualTo(blocks), "the schedule itself: 32 steps a block");
             var settings = PredictionSettings.Default;
             settings.Model = model;
             settings.MaxSteps = steps;
