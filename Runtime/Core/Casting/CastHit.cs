@@ -26,7 +26,14 @@ namespace Touchdown
         /// <summary>True when the probe already touched or overlapped the surface at the start of the sweep (then <see cref="Fraction"/> is 0).</summary>
         public readonly bool StartedInside;
 
-        /// <summary>Creates a hit.</summary>
+        /// <summary>
+        /// Velocity of the surface's material point at <see cref="Point"/> at the moment of contact (world units per second):
+        /// zero for a static surface, the default. A caster of moving surfaces sets it on its exact hits; the fixed-step model
+        /// measures the approach to the surface against it where the engine stops the body at its time of impact.
+        /// </summary>
+        public readonly Vector2 SurfaceVelocity;
+
+        /// <summary>Creates a hit on a static surface.</summary>
         /// <param name="point">Contact point on the surface.</param>
         /// <param name="normal">Unit normal from the surface toward the probe.</param>
         /// <param name="centerOfMass">Path point (centre of mass) at contact.</param>
@@ -34,6 +41,19 @@ namespace Touchdown
         /// <param name="surfaceId">Caster-chosen id of the surface.</param>
         /// <param name="startedInside">True when the probe started touching or inside the surface.</param>
         public CastHit(Vector2 point, Vector2 normal, Vector2 centerOfMass, float fraction, int surfaceId, bool startedInside)
+            : this(point, normal, centerOfMass, fraction, surfaceId, startedInside, Vector2.Zero)
+        {
+        }
+
+        /// <summary>Creates a hit on a surface moving with <paramref name="surfaceVelocity"/> at the contact point.</summary>
+        /// <param name="point">Contact point on the surface.</param>
+        /// <param name="normal">Unit normal from the surface toward the probe.</param>
+        /// <param name="centerOfMass">Path point (centre of mass) at contact.</param>
+        /// <param name="fraction">Fraction of the sweep travelled at contact, in [0, 1].</param>
+        /// <param name="surfaceId">Caster-chosen id of the surface.</param>
+        /// <param name="startedInside">True when the probe started touching or inside the surface.</param>
+        /// <param name="surfaceVelocity">Velocity of the surface at the contact point then (world units per second).</param>
+        public CastHit(Vector2 point, Vector2 normal, Vector2 centerOfMass, float fraction, int surfaceId, bool startedInside, Vector2 surfaceVelocity)
         {
             Point = point;
             Normal = normal;
@@ -41,6 +61,7 @@ namespace Touchdown
             Fraction = fraction;
             SurfaceId = surfaceId;
             StartedInside = startedInside;
+            SurfaceVelocity = surfaceVelocity;
         }
     }
 }

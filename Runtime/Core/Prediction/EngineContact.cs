@@ -67,7 +67,7 @@ namespace Touchdown
             block.TimeOfImpact = false;
             if (hit.StartedInside)
                 return true; // already within the skin at sample k: registered there (at the launch: StartedInside)
-            if (block.Detection == CollisionDetection.Continuous && TimeOfImpact(ref caster, ref block, k, out CastHit impact, out float impactTime))
+            if (block.Detection == CollisionDetection.Continuous && TimeOfImpact(ref caster, ref block, k, out CastHit impact, out float impactTime, out _))
             {
                 hit = impact;
                 hitTime = impactTime;
@@ -80,23 +80,21 @@ namespace Touchdown
         /// <see cref="Resolve"/> for a segment where the contact is expected (a conservative hit's plane pointed to it) and
         /// whose start is known to lie outside the skin (every earlier segment was proven clear, and it is not the launch):
         /// continuous mode asks the time-of-impact question first, which settles most contacts in one cast, and casts the
-        /// skin only when it finds none. Same answers as the skin cast followed by <see cref="Resolve"/> (the contact of a TOI
-        /// event is taken from the TOI cast alone); one cast fewer for a TOI contact, one more when the segment is clear.
+        /// skin only when it finds none. Same answers as the skin cast followed by <see cref="Resolve"/> (a TOI contact is
+        /// taken from the TOI cast alone either way); one cast fewer for a TOI contact, one more when the segment is clear.
         /// </summary>
         internal static bool ResolveExpected<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime)
             where TCaster : ISegmentCaster
         {
             block.Delay = 0;
             block.TimeOfImpact = false;
-            if (TimeOfImpact(ref caster, ref block, k, out hit, out hitTime))
+            if (TimeOfImpact(ref caster, ref block, k, out hit, out hitTime, out _))
                 return true;
+            // No TOI event (or, not expected, a start within T − tolerance): the skin cast decides, as before Resolve.
             double ta = block.StartTime + k * block.Step;
             block.Casts++;
             if (!caster.Cast(new SweepQuery(block.Positions[k], block.Positions[k + 1], block.Skin, false, (float)ta, (float)(ta + block.Step)), out hit))
-            {
-                hitTime = 0f;
                 return false;
-            }
             float fraction = hit.Fraction >= 0f ? Math.Min(hit.Fraction, 1f) : 0f;
             hitTime = (float)(ta + fraction * block.Step);
             if (hit.StartedInside)
@@ -107,14 +105,16 @@ namespace Touchdown
         /// <summary>
         /// The TOI phase of step k + 1 (continuous mode): one cast of segment <paramref name="k"/> with the probe widened to
         /// T − tolerance. When it hits, the engine stops the body where the separation is T, which lies `tolerance` earlier
-        /// along the approach: the separation falls at the rate −d·n along the segment d towards the hit's normal n (exact
-        /// against a flat surface, the tangent of the distance elsewhere), so the stop is tolerance/(−d·n) of the segment
+        /// along the approach: the separation falls at the rate −d·n along the step's motion d towards the hit's normal n
+        /// (exact against a flat surface, the tangent of the distance elsewhere), so the stop is tolerance/(−d·n) of the step
         /// before the hit, but never more than tolerance/(S − T + tolerance) of the way back to the segment's start, which lies
-        /// outside the skin S (the separation cannot have fallen from S to T − tolerance in less). This is measured in the
-        /// surface's own frame (a moving surface included, the casts being timed). The contact point slides back with the
-        /// body, along the surface. A start already within T − tolerance is no TOI event of this step.
+        /// outside the skin S (the separation cannot have fallen from S to T − tolerance in less). d is taken in the surface's
+        /// own frame: the segment less the surface's motion over the step (<see cref="CastHit.SurfaceVelocity"/>, zero for
+        /// static surfaces). The contact point slides back with the body, along the surface. A start already within
+        /// T − tolerance is no TOI event of this step.
         /// </summary>
-        static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime)
+        static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime,
+            out bool startedInside)
             where TCaster : ISegmentCaster
         {
             Vector2 a = block.Positions[k];
@@ -123,29 +123,29 @@ namespace Touchdown
             float target = ToiSeparation(block.Skin);
             float tolerance = Math.Min(k_ToiTolerance, target);
             block.Casts++;
-            if (!caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact)
-                || impact.StartedInside)
-            {
-                hit = default;
-                hitTime = 0f;
+            bool reaches = caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact);
+            startedInside = reaches && impact.StartedInside;
+            hit = default;
+            hitTime = 0f;
+            if (!reaches || startedInside)
                 return false;
-            }
 
             Vector2 d = b - a;
+            Vector2 approach = d - (float)block.Step * impact.SurfaceVelocity; // the step's motion in the surface's own frame
             float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
             float span = block.Skin - target + tolerance; // 0 without a skin: then T = tolerance = 0 and the cast's hit stands
             float fraction = reached;
             if (span > 0f)
             {
                 float normalLength = impact.Normal.Length();
-                float closing = normalLength > 0f ? -Vector2.Dot(d, impact.Normal) / normalLength : 0f;
+                float closing = normalLength > 0f ? -Vector2.Dot(approach, impact.Normal) / normalLength : 0f;
                 float atMost = reached * (tolerance / span);
                 float back = closing > 0f ? Math.Min(tolerance / closing, atMost) : atMost;
                 fraction = reached - (back >= 0f ? back : 0f);
             }
             Vector2 shift = (fraction - reached) * d;
             Vector2 point = impact.Point + shift - Vector2.Dot(shift, impact.Normal) * impact.Normal;
-            hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false);
+            hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false, impact.SurfaceVelocity);
             hitTime = (float)(ta + fraction * block.Step);
             block.TimeOfImpact = true;
             return true;
@@ -163,7 +163,7 @@ namespace Touchdown
             float tb = (float)(ta + block.Step); // the pose after step k + 1, where the next collide phase sees the body
             if (!caster.Cast(new SweepQuery(b, b, block.Skin, false, tb, tb), out CastHit pose))
                 return false;
-            hit = new CastHit(pose.Point, pose.Normal, b, 1f, pose.SurfaceId, false);
+            hit = new CastHit(pose.Point, pose.Normal, b, 1f, pose.SurfaceId, false, pose.SurfaceVelocity);
             hitTime = (float)(ta + block.Step);
             block.Delay = 1;
             return true;

@@ -77,7 +77,7 @@ namespace Touchdown
             float fraction = query.Conservative ? 0f : local.Fraction;
             float time = t0 + fraction * (t1 - t0);
             Vector2 centroid = query.Conservative ? query.Start : Vector2.Lerp(query.Start, query.End, fraction);
-            hit = new CastHit(local.Point + u * time, local.Normal, centroid, fraction, local.SurfaceId, local.StartedInside);
+            hit = new CastHit(local.Point + u * time, local.Normal, centroid, fraction, local.SurfaceId, local.StartedInside, u);
             return true;
         }
     }

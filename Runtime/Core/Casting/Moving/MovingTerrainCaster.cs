@@ -140,8 +140,9 @@ namespace Touchdown
                     hit = default;
                     return false;
                 }
-                hit = new CastHit(FromFrame(mover, h.Point, t0, angle), TerrainMover.Rotate(h.Normal, angle), query.Start, 0f,
-                    h.SurfaceId + mover.SurfaceIdOffset, h.StartedInside);
+                Vector2 point0 = FromFrame(mover, h.Point, t0, angle);
+                hit = new CastHit(point0, TerrainMover.Rotate(h.Normal, angle), query.Start, 0f,
+                    h.SurfaceId + mover.SurfaceIdOffset, h.StartedInside, mover.VelocityAt(point0, t0));
                 return true;
             }
 
@@ -159,8 +160,9 @@ namespace Touchdown
                     continue;
                 float fraction = fa + h.Fraction * (fb - fa);
                 float time = t0 + fraction * (t1 - t0);
-                hit = new CastHit(FromFrame(mover, h.Point, time, angle), TerrainMover.Rotate(h.Normal, angle),
-                    Vector2.Lerp(query.Start, query.End, fraction), fraction, h.SurfaceId + mover.SurfaceIdOffset, h.StartedInside);
+                Vector2 point = FromFrame(mover, h.Point, time, angle);
+                hit = new CastHit(point, TerrainMover.Rotate(h.Normal, angle), Vector2.Lerp(query.Start, query.End, fraction), fraction,
+                    h.SurfaceId + mover.SurfaceIdOffset, h.StartedInside, mover.VelocityAt(point, time));
                 return true;
             }
             hit = default;
