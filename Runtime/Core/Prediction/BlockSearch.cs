@@ -99,8 +99,10 @@ namespace Touchdown
         /// <summary>
         /// Finds the earliest exact contact on segments lo..hi−1. <c>probe</c> false skips this span's own conservative
         /// cast and goes straight to its halves: used for a later half whose earlier sibling came back clear, where the
-        /// parent's hit most likely lies, so its cast would only repeat the parent's answer. Skipping a test never
-        /// changes the result, only which casts are spent.
+        /// parent's hit most likely lies, so its cast would only repeat the parent's answer. Not when the parent's hit
+        /// came at its very start (its inflated probe overlapped something there, often a surface the path has just
+        /// passed): that says nothing of the later half, which is probed. Skipping a test never changes the result, only
+        /// which casts are spent.
         /// </summary>
         public static bool FirstHit<TCaster>(ref TCaster caster, ref SearchBlock block, int lo, int hi, bool probe,
             out int segment, out CastHit hit, out float hitTime)
@@ -115,6 +117,7 @@ namespace Touchdown
                     && (!block.EngineRule || EngineContact.Resolve(ref caster, ref block, lo, ref hit, ref hitTime));
             }
 
+            bool laterHalfHolds = !probe; // whether the hit that sent the search here most likely lies in the later half
             if (probe)
             {
                 Vector2 from = block.Positions[lo], to = block.Positions[hi];
@@ -142,6 +145,7 @@ namespace Touchdown
 
                 // Nothing lies within the inflated sweep before the chord parameter the conservative hit reports, so every
                 // segment wholly covered by chord parameters below it is clear: resume at the first one that may touch.
+                laterHalfHolds = reach.Fraction > k_SkipMargin;
                 int first = FirstReachable(ref block, lo, hi, from, to, reach.Fraction);
                 if (GuessContact(ref block, first, hi, reach, inflation, out int guess))
                 {
@@ -168,7 +172,7 @@ namespace Touchdown
 
             int mid = (lo + hi) >> 1;
             return FirstHit(ref caster, ref block, lo, mid, true, out segment, out hit, out hitTime)
-                || FirstHit(ref caster, ref block, mid, hi, false, out segment, out hit, out hitTime);
+                || FirstHit(ref caster, ref block, mid, hi, !laterHalfHolds, out segment, out hit, out hitTime);
         }
 
         /// <summary>
