@@ -52,6 +52,9 @@ namespace Touchdown
         /// <summary>Whether a conservative hit may guess the contact segment from its plane (<see cref="BlockSearch"/>); off inside a span a guess skipped.</summary>
         public bool Guessing;
 
+        /// <summary>The segment after a guessed one that came back clear: a span starting there within reach peels its first step (<see cref="BlockSearch"/>); −1 for none.</summary>
+        public int PeelAt;
+
         /// <summary><paramref name="setup"/> over the samples <paramref name="positions"/>.</summary>
         public static SearchBlock Over(in SearchBlock setup, ReadOnlySpan<Vector2> positions)
         {
@@ -134,13 +137,15 @@ namespace Touchdown
                     return false;
                 }
 
-                if (lo == 0 && block.StepBase == 0 && !(reach.Fraction > k_SkipMargin))
+                if (!(reach.Fraction > k_SkipMargin) && ((lo == 0 && block.StepBase == 0) || lo == block.PeelAt))
                 {
-                    // The body starts within reach of a surface, most often the ground it jumps from: its first step is cast
-                    // exactly (an exact cast ignores the surface it leaves), then the rest of the block is probed afresh from
-                    // one step out, instead of halving spans that all start within reach.
-                    return FirstHit(ref caster, ref block, 0, 1, true, out segment, out hit, out hitTime)
-                        || FirstHit(ref caster, ref block, 1, hi, true, out segment, out hit, out hitTime);
+                    // The span starts within reach of a surface: the ground a body jumps from, or the one a guess reached a step
+                    // too early. Its first step is cast exactly (an exact cast ignores the surface it leaves; after a guess,
+                    // whose segment proved the start clear, the TOI question first), then the rest is probed afresh from one
+                    // step out, instead of halving spans that all start within reach.
+                    block.PeelAt = -1;
+                    return GuessedSegment(ref caster, ref block, lo, out segment, out hit, out hitTime)
+                        || (lo + 1 < hi && FirstHit(ref caster, ref block, lo + 1, hi, true, out segment, out hit, out hitTime));
                 }
 
                 // Nothing lies within the inflated sweep before the chord parameter the conservative hit reports, so every
@@ -164,6 +169,7 @@ namespace Touchdown
                     }
                     if (GuessedSegment(ref caster, ref block, guess, out segment, out hit, out hitTime))
                         return true;
+                    block.PeelAt = guess + 1; // a guess a step short leaves the body within reach of the surface it aimed at
                     return guess + 1 < hi && FirstHit(ref caster, ref block, guess + 1, hi, true, out segment, out hit, out hitTime);
                 }
                 if (first > lo)

@@ -93,6 +93,7 @@ namespace Touchdown
                     block.StartTime = done * block.Step;
                     block.StepBase = done;
                     block.Guessing = true;
+                    block.PeelAt = -1;
                     if (BlockSearch.FirstHit(ref caster, ref block, 0, n, true, out int segment, out CastHit hit, out float time))
                     {
                         // Delay 1 (fixed-step only): registered at pose segment + 1 by the next step's collide phase (EngineContact).
