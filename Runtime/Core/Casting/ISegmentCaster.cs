@@ -3,7 +3,9 @@ namespace Touchdown
     /// <summary>
     /// Sweeps a probe (a point, or a shape chosen when the caster is built) along a segment against some world.
     /// The solver takes it through a generic constraint (<c>where TCaster : ISegmentCaster</c>) and by <c>ref</c>,
-    /// so struct casters are neither boxed nor copied. Implementations must not allocate or throw per call.
+    /// so struct casters are neither boxed nor copied. Implementations must not allocate or throw per call. A caster of
+    /// moving surfaces sets <see cref="CastHit.SurfaceVelocity"/> on its exact hits (and usually implements
+    /// <see cref="ISurfaceMotion"/> for contact sequences).
     /// </summary>
     public interface ISegmentCaster
     {
