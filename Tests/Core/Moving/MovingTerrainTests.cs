@@ -147,6 +147,54 @@ namespace Touchdown.Tests
         }
 
         [Test]
+        public void FixedStepDrop_OntoARotatingPlank_RegistersInTheStepTheGapsSay()
+        {
+            // Plank 10 × 0.2 centred at the origin turning at ω, a circle dropped from rest above it: the gap between the
+            // circle and the plank's top face at sample n is −sin θ·x + cos θ·y_n − (r + 0.1) with θ = ω·n·h and the
+            // fixed-step heights y_n = y0 − g·h²·n(n+1)/2 (far from the plank's ends). Box2D's rule on those gaps
+            // (Reference.Box2DRegisters): the TOI phase of step n once the step ends below T − slop/4 from a start outside
+            // the skin, else the collide phase of step n + 1 once it ends within the skin. The frozen-angle pieces of the
+            // rotating mover move the plank by up to 1 mm, so scenes where a gap up to the registering step lies within
+            // 3 mm of either threshold are skipped; the rest must register in the step the gaps say.
+            const float r = 0.25f, y0 = 4f, half = 0.1f, h = 0.02f, skin = 0.01f;
+            double target = Math.Max(Reference.LinearSlop, skin - 3 * Reference.LinearSlop), tolerance = Reference.LinearSlop / 4;
+            const double margin = 3e-3;
+            var settings = PredictionSettings.Default;
+            int checkedScenes = 0;
+            var failures = new System.Collections.Generic.List<string>();
+            for (float degreesPerSecond = 15f; degreesPerSecond <= 95f; degreesPerSecond += 10f)
+            {
+                for (float x = 0.3f; x <= 2.45f; x += 0.15f)
+                {
+                    double w = degreesPerSecond * Math.PI / 180.0;
+                    double Gap(int n)
+                    {
+                        double th = w * n * h, y = y0 - k_G * h * h * n * (n + 1) / 2.0;
+                        return -Math.Sin(th) * x + Math.Cos(th) * y - (r + half);
+                    }
+                    int n = 0, step = 0;
+                    bool clear = true;
+                    while (step == 0 && n < 200)
+                    {
+                        n++;
+                        double gap = Gap(n);
+                        clear &= Math.Abs(gap - (target - tolerance)) > margin && Math.Abs(gap - skin) > margin;
+                        Reference.Box2DRegisters(n, Gap(n - 1), gap, skin, out step, out _, out _);
+                    }
+                    if (step == 0 || !clear)
+                        continue;
+                    checkedScenes++;
+                    var caster = Caster(ProbeShape.Circle(r), new TerrainMover(Slab(Vector2.Zero, new Vector2(10f, 2f * half)), Vector2.Zero, degreesPerSecond));
+                    LandingResult result = LandingSolver.Predict(new LaunchState(new Vector2(x, y0), Vector2.Zero, k_Gravity), settings, ref caster);
+                    if (result.Status != LandingStatus.Landed || result.Step != step)
+                        failures.Add($"ω {degreesPerSecond}°/s, x {x}: {result.Status} in step {result.Step} at {result.Time}, the gaps say step {step}");
+                }
+            }
+            Assert.That(checkedScenes, Is.GreaterThan(60), "most scenes are well-conditioned");
+            Assert.That(failures, Is.Empty, $"{failures.Count} of {checkedScenes} scenes");
+        }
+
+        [Test]
         public void RotatingMover_WithABoxProbe_IsUnsupportedNotWrong()
         {
             var probe = ProbeShape.Box(new Vector2(0.5f, 0.5f));
