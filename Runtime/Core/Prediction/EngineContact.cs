@@ -111,7 +111,7 @@ namespace Touchdown
         /// outside the skin S (the separation cannot have fallen from S to T − tolerance in less). d is taken in the surface's
         /// own frame: the segment less the surface's motion over the step (<see cref="CastHit.SurfaceVelocity"/>, zero for
         /// static surfaces). The contact point slides back with the body, along the surface. A start already within
-        /// T − tolerance is no TOI event of this step.
+        /// T − tolerance (a hit inside at fraction 0) is no TOI event of this step.
         /// </summary>
         static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime,
             out bool startedInside)
@@ -124,7 +124,10 @@ namespace Touchdown
             float tolerance = Math.Min(k_ToiTolerance, target);
             block.Casts++;
             bool reaches = caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact);
-            startedInside = reaches && impact.StartedInside;
+            // Only a hit at the sweep's start is a start within T − tolerance. A caster that steps its surfaces through the
+            // sweep (a rotating mover's frozen-angle pieces, MovingTerrainCaster) can flag a hit inside at a later fraction:
+            // the surface reached the probe during the step, a TOI event at that fraction like any other hit.
+            startedInside = reaches && impact.StartedInside && !(impact.Fraction > 0f);
             hit = default;
             hitTime = 0f;
             if (!reaches || startedInside)
