@@ -7,7 +7,7 @@ namespace Touchdown
     /// Implement it on a struct and pass it by <c>ref</c>: the solver takes it through a generic constraint, so it is never boxed.
     /// Applies to <see cref="MotionModel.FixedStep"/>; the closed-form models cannot follow an arbitrary acceleration and
     /// return <see cref="LandingStatus.InvalidSettings"/> when given a hook.
-    /// The search integrates the path a block of steps at a time (4, 16, then 32 steps), so a hook is called, in order,
+    /// The search integrates the path a block of steps at a time (32 steps), so a hook is called, in order,
     /// for every step up to the contact and for up to 31 steps past it; a stateful hook handed back after the prediction
     /// has seen those steps too.
     /// </summary>

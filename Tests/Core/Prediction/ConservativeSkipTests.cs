@@ -51,11 +51,11 @@ namespace Touchdown.Tests
                 settings.ContactOffset = skin < 0.4 ? 0f : skin < 0.7 ? 0.01f : (float)(random.NextDouble() * 0.1);
                 settings.CollisionDetection = random.NextDouble() < 0.5 ? CollisionDetection.Continuous : CollisionDetection.Discrete;
 
-                // The samples, to aim the wall: sample k of the engine's recurrence, k past the first blocks (1, 4, 16).
+                // The samples, to aim the wall: sample k of the engine's recurrence.
                 var integrator = new FixedStepIntegrator(launch, settings);
                 var hook = new NoExtraAcceleration();
-                // Sample 2 is the middle of the first conservative span of two segments (the earlier half of the first
-                // four-segment block), where the slack between a hit's fraction and the sample's parameter is smallest.
+                // Sample 2 is the middle of the first conservative span of two segments (the earliest span the halving of
+                // the first block reaches), where the slack between a hit's fraction and the sample's parameter is smallest.
                 int target = random.NextDouble() < 0.4 ? 2 : 2 + random.Next(150);
                 Vector2 before = default, at = default;
                 for (int k = 1; k <= target; k++)
