@@ -393,7 +393,7 @@ namespace Touchdown
             if (!(bound > 0.0) || down == Vector2.Zero)
                 return centred;
             var shift = new Vector2((float)(-0.5 * bound * down.X), (float)(-0.5 * bound * down.Y));
-            double ends = Math.Max(LengthL1(pa), LengthL1(pb)) + 2.0 * LengthL1(shift);
+            double ends = Math.Max(FiniteMath.LengthL1(pa), FiniteMath.LengthL1(pb)) + 2.0 * FiniteMath.LengthL1(shift);
             double oneSided = bound * directionSlack + rounding + shiftRounding * ends;
             if (!(oneSided < centred))
                 return centred;
@@ -401,8 +401,6 @@ namespace Touchdown
             to = pb + shift;
             return (float)oneSided;
         }
-
-        static double LengthL1(Vector2 v) => Math.Abs((double)v.X) + Math.Abs((double)v.Y);
 
         /// <summary>
         /// |x0|₁ + |v0|₁·t + |a|·t², a bound on the size of the terms summed for the curve's position up to time t (with

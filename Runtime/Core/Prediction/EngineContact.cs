@@ -105,10 +105,13 @@ namespace Touchdown
         /// <summary>
         /// The TOI phase of step k + 1 (continuous mode): one cast of segment <paramref name="k"/> with the probe widened to
         /// T − tolerance. When it hits, the engine stops the body where the separation is T, which lies `tolerance` earlier
-        /// along the approach: the separation falls at the rate −d·n along the step's motion d towards the hit's normal n
-        /// (exact against a flat surface, the tangent of the distance elsewhere), so the stop is tolerance/(−d·n) of the step
-        /// before the hit, but never more than tolerance/(S − T + tolerance) of the way back to the segment's start, which lies
-        /// outside the skin S (the separation cannot have fallen from S to T − tolerance in less). d is taken in the surface's
+        /// along the approach. Along a straight sweep the separation s from a convex surface is a convex function of the
+        /// fraction, falling at the rate −d·n at the hit (d the step's motion, n the hit's normal): its tangent there says the
+        /// stop lies at most tolerance/(−d·n) of the step before the hit, and its chord from the segment's start, where
+        /// s ≥ S, says at least reached·tolerance/(s(0) − T + tolerance), no more than reached·tolerance/(S − T + tolerance).
+        /// The smaller of tolerance/(−d·n) and reached·tolerance/(S − T + tolerance) therefore lies between the two bounds
+        /// (both equal the truth against a flat surface), and a grazing approach, where −d·n is small, stays within the
+        /// segment. d is taken in the surface's
         /// own frame: the segment less the surface's motion over the step (<see cref="CastHit.SurfaceVelocity"/>, zero for
         /// static surfaces). The contact point slides back with the body, along the surface. A start already within
         /// T − tolerance (a hit inside at fraction 0) is no TOI event of this step.

@@ -64,7 +64,7 @@ namespace Touchdown
                 return centred; // no common direction: nothing to gain from shifting
             double cx = Axis.X, cy = Axis.Y;
             var shift = new Vector2((float)(-0.5 * weight * cx), (float)(-0.5 * weight * cy));
-            double ends = Math.Max(LengthL1(a), LengthL1(b)) + 2.0 * LengthL1(shift);
+            double ends = Math.Max(FiniteMath.LengthL1(a), FiniteMath.LengthL1(b)) + 2.0 * FiniteMath.LengthL1(shift);
             double oneSided = weight * (0.5 * Math.Sqrt(cx * cx + cy * cy) + Spread) * k_RadiusSlack + k_ShiftRounding * ends;
             if (!(oneSided < centred))
                 return centred;
@@ -72,7 +72,5 @@ namespace Touchdown
             to = b + shift;
             return (float)oneSided;
         }
-
-        static double LengthL1(Vector2 v) => Math.Abs((double)v.X) + Math.Abs((double)v.Y);
     }
 }

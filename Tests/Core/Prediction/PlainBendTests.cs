@@ -67,7 +67,7 @@ namespace Touchdown.Tests
         [Test]
         public void BlockBend_AcrossBlocks_BoundsEachBlock_AndMeasuresBlocksWhereTheCapActs()
         {
-            // The sampler as the search drives it: blocks of 32 steps (and shorter ones, as at the window's end), each block's sample 0 the last one's end,
+            // The sampler over blocks of several sizes (the search uses 32 steps, shorter at the window's end), each block's sample 0 the last one's end,
             // the start velocity carried over and the cap flag cleared per block. The cap (12 m/s) is first reached about
             // 1.5 s in: the block where a step is scaled to it is measured from its samples, every other block takes the
             // closed form, which is then within a percent of the truth at these coordinates.
