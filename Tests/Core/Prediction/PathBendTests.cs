@@ -46,9 +46,9 @@ namespace Touchdown.Tests
         [Test]
         public void PlainBend_AtModerateCoordinates_IsTight()
         {
-            // |x|, |v| ≤ 10, h ≥ 0.015 s, |g| ≥ 5: the rounding allowance is small against h²·|a|, so the spread is under a
-            // percent of the axis at most and the size within a percent of it (the true second difference of the
-            // falling steps is h²·|a_fall| to rounding).
+            // |x|, |v| ≤ 10, h ≥ 0.015 s, |g| ≥ 5: the rounding allowance is small against h²·|a|, so the spread is under
+            // a percent of the axis and the size within a percent of it (the true second difference of the
+            // steps under the longer acceleration a is h²·|a| to rounding).
             var random = new Random(k_Seed + 1);
             var failures = new List<string>();
             double widest = 0, loosest = 0;
@@ -89,6 +89,37 @@ namespace Touchdown.Tests
             TestContext.WriteLine($"{capped} capped, {narrow} narrow of {k_MeasuredRuns}");
             Assert.That(capped, Is.GreaterThan(k_MeasuredRuns / 10), $"seed {k_Seed + 2}: runs where the cap scaled a step");
             Assert.That(narrow, Is.GreaterThan(k_MeasuredRuns / 5), $"seed {k_Seed + 2}: runs whose spread is under half the size (a direction worth using)");
+        }
+
+        [Test]
+        public void MeasuredBend_OfPlainSamplesAtModerateCoordinates_IsTight()
+        {
+            // Plain steps measured from their samples (as a capped or hooked block is): the axis is the longest second
+            // difference, so a rise and a fall acceleration of different sizes leave the shorter within it, and the spread
+            // is rounding alone, under a percent of the axis.
+            var random = new Random(k_Seed + 3);
+            var failures = new List<string>();
+            double widest = 0;
+            for (int run = 0; run < k_ModerateRuns; run++)
+            {
+                BendRuns.Run r = BendRuns.Plain(random, true);
+                PathBend bend = BlockSearch.MeasuredBend(r.Samples);
+                string violation = BendRuns.Violation(r.Samples, bend);
+                if (violation != null)
+                    failures.Add($"run {run} ({r.Case}): {violation}");
+                double longest = 0;
+                for (int k = 1; k + 1 < r.Samples.Length; k++)
+                {
+                    (double x, double y) = BendRuns.SecondDifference(r.Samples, k);
+                    longest = Math.Max(longest, Math.Sqrt(x * x + y * y));
+                }
+                if (!(bend.Axis.Length() >= longest * (1 - 1e-6)))
+                    failures.Add($"run {run} ({r.Case}): axis {bend.Axis} shorter than the longest second difference {longest:R}");
+                widest = Math.Max(widest, bend.Spread / bend.Axis.Length());
+            }
+            TestContext.WriteLine($"spread / |axis| ≤ {widest:G3}");
+            Assert.That(failures, Is.Empty, $"seed {k_Seed + 3}: {failures.Count} of {k_ModerateRuns} runs; first: {(failures.Count > 0 ? failures[0] : "")}");
+            Assert.That(widest, Is.LessThan(0.01), $"seed {k_Seed + 3}: largest spread / |axis|");
         }
 
         static IEnumerable<TestCaseData> DegenerateCases()
