@@ -113,7 +113,7 @@ namespace Touchdown
         /// (both equal the truth against a flat surface), and a grazing approach, where −d·n is small, stays within the
         /// segment. d is taken in the surface's
         /// own frame: the segment less the surface's motion over the step (<see cref="CastHit.SurfaceVelocity"/>, zero for
-        /// static surfaces). The contact point slides back with the body, along the surface. A start already within
+        /// static surfaces). The contact point slides back with the body along the surface and moves back with the surface. A start already within
         /// T − tolerance (a hit inside at fraction 0) is no TOI event of this step.
         /// </summary>
         static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime,
@@ -149,8 +149,12 @@ namespace Touchdown
                 float back = closing > 0f ? Math.Min(tolerance / closing, atMost) : atMost;
                 fraction = reached - (back >= 0f ? back : 0f);
             }
-            Vector2 shift = (fraction - reached) * d;
-            Vector2 point = impact.Point + shift - Vector2.Dot(shift, impact.Normal) * impact.Normal;
+            // In the surface's frame the body backs off along the approach and the contact point slides with it, along the
+            // surface; the surface itself was (reached − fraction) of a step's motion short of where the cast met it.
+            float backOff = fraction - reached;
+            Vector2 slide = backOff * approach;
+            Vector2 point = impact.Point + slide - Vector2.Dot(slide, impact.Normal) * impact.Normal
+                + backOff * (float)block.Step * impact.SurfaceVelocity;
             hit = new CastHit(point, impact.Normal, a + fraction * d, fraction, impact.SurfaceId, false, impact.SurfaceVelocity);
             hitTime = (float)(ta + fraction * block.Step);
             block.TimeOfImpact = true;

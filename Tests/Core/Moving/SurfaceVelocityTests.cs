@@ -142,11 +142,10 @@ namespace Touchdown.Tests
             Assert.That(result.CenterOfMass.Y, Is.EqualTo(comY).Within(1e-4));
             Assert.That(nx * (result.CenterOfMass.X - ux * time - center.X) + ny * (result.CenterOfMass.Y - uy * time - center.Y) - 0.5 - r,
                 Is.EqualTo(gap).Within(1e-4), "the gap T above the platform where it is then");
-            // The contact point slides back from the TOI cast's hit along the face but not with the face's own motion over
-            // that back-off, (reached − stop)·h·n·u, which is at most the TOI tolerance slop/4 (the back-off times the
-            // closing speed in the face's frame): within that of the face.
+            // The contact point slides back from the TOI cast's hit along the face and moves back with the face over that
+            // back-off: on the face where it is at the stop (without the face's motion it would be off by up to slop/4).
             Assert.That(nx * (result.Point.X - ux * time - center.X) + ny * (result.Point.Y - uy * time - center.Y) - 0.5,
-                Is.EqualTo(0.0).Within(Reference.LinearSlop / 4), "the contact point on the face, to the TOI tolerance");
+                Is.EqualTo(0.0).Within(1e-4), "the contact point on the face where it is at the stop");
             Assert.That(result.Normal.X, Is.EqualTo(nx).Within(1e-5));
             Assert.That(result.Normal.Y, Is.EqualTo(ny).Within(1e-5));
         }
