@@ -61,7 +61,7 @@ namespace Touchdown
             Clamped = false;
             m_Plain = m_DampingFactor == 1f && !m_HasTerminalSpeed && m_Gravity.RiseMultiplier >= 0f && m_Gravity.FallMultiplier >= 0f;
             m_MaxAcceleration = System.Math.Max(Length(m_RiseAcceleration), Length(m_FallAcceleration));
-            m_MaxAccelerationL1 = System.Math.Max(LengthL1(m_RiseAcceleration), LengthL1(m_FallAcceleration));
+            m_MaxAccelerationL1 = System.Math.Max(FiniteMath.LengthL1(m_RiseAcceleration), FiniteMath.LengthL1(m_FallAcceleration));
         }
 
         /// <summary>
@@ -96,8 +96,8 @@ namespace Touchdown
         public PathBend PlainBend(Vector2 start, Vector2 startVelocity, Vector2 endVelocity, int steps)
         {
             double h = m_Step;
-            double speed = System.Math.Max(LengthL1(startVelocity), LengthL1(endVelocity)) + h * m_MaxAccelerationL1;
-            double reach = LengthL1(start) + (steps + 1) * h * speed;
+            double speed = System.Math.Max(FiniteMath.LengthL1(startVelocity), FiniteMath.LengthL1(endVelocity)) + h * m_MaxAccelerationL1;
+            double reach = FiniteMath.LengthL1(start) + (steps + 1) * h * speed;
             const double firstSlack = 1.0 + 1.0 / (1 << 19);
             const double roundingSlack = 1.0 / (1 << 22);
             double rounding = roundingSlack * (3.0 * h * speed + 2.0 * reach);
@@ -165,8 +165,6 @@ namespace Touchdown
         }
 
         static double Length(Vector2 v) => System.Math.Sqrt((double)v.X * v.X + (double)v.Y * v.Y);
-
-        static double LengthL1(Vector2 v) => System.Math.Abs((double)v.X) + System.Math.Abs((double)v.Y);
 
         /// <summary>The step h (seconds).</summary>
         public float StepSize => m_Step;

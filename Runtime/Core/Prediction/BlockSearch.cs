@@ -82,11 +82,11 @@ namespace Touchdown
         /// an ulp of the skin (at most 2⁻²⁴·<see cref="PredictionLimits.MaxContactOffset"/> ≈ 6·10⁻⁸), eating a bound far
         /// smaller than the skin. The bounds themselves need no relative margin: the polyline's carries the rounding slack of
         /// <see cref="LargestBend"/> (≥ 2⁻²⁰ of it, against 2⁻²⁴ lost when it is rounded to float), the curve's the
-        /// sample-rounding term of <see cref="CurveInflation"/> (at least 2⁻¹⁷ of it, as its scale is at least 8·|a|·T²/8).
+        /// sample-rounding term of <see cref="CurveSweep"/> (at least 2⁻¹⁷ of it, as its scale is at least 8·|a|·T²/8).
         /// </summary>
         const float k_InflationFloor = 1e-6f;
 
-        /// <summary>Sample-rounding allowance of the curve's inflation per unit of <see cref="RoundingScale"/> (16·2⁻²⁴; see <see cref="CurveInflation"/>).</summary>
+        /// <summary>Sample-rounding allowance of the curve's inflation per unit of <see cref="RoundingScale"/> (16·2⁻²⁴; see <see cref="CurveSweep"/>).</summary>
         const double k_CurveRounding = 16.0 / (1 << 24);
 
         /// <summary>
@@ -335,7 +335,7 @@ namespace Touchdown
         }
 
         /// <summary>The paper's cast: t = ta + (d_hit / d_segment)·(tb − ta).</summary>
-        static bool CastExact<TCaster>(ref TCaster caster, ref SearchBlock block, double ta, double tb, Vector2 pa, Vector2 pb,
+        internal static bool CastExact<TCaster>(ref TCaster caster, ref SearchBlock block, double ta, double tb, Vector2 pa, Vector2 pb,
             out CastHit hit, out float hitTime)
             where TCaster : ISegmentCaster
         {
@@ -356,23 +356,20 @@ namespace Touchdown
         static float Widen(float inflation) => inflation + k_InflationFloor;
 
         /// <summary>
-        /// The conservative inflation of the curve's chord from time ta to tb: its distance bound |a|·T²/8 plus the rounding
-        /// of the float samples. A sample is <see cref="AnalyticTrajectory.PositionAt"/> at a float time, x0 + v0·t + a·t²/2
-        /// summed in float: a handful of roundings, each at most 2⁻²⁴ of the terms, put it within 3·2⁻²⁴·S per component
-        /// (√2 of that in length) of the curve, S = <see cref="RoundingScale"/> at tb. A sample and the chord's two ends each
-        /// off by that move the sample's distance from the chord by at most twice it: 6√2·2⁻²⁴·S &lt; 16·2⁻²⁴·S. The same
-        /// term covers the float times: a time off by 2⁻²⁴·t lengthens the span by at most 2⁻²³·tb, which grows |a|·T²/8 by
-        /// at most |a|·T·tb·2⁻²⁵ ≤ 2⁻²⁵·S, and the float evaluation of the bound itself (a few 2⁻²⁴ of it, and |a|·T²/8 ≤ S/8).
-        /// Without this term a launch far from the origin (coordinates of 10⁴ and more), or a path through the origin after
-        /// travelling far, has samples outside the inflated sweep by many times the bound (InflationMarginTests).
-        /// </summary>
-        static float CurveInflation(in AnalyticTrajectory curve, double ta, double tb) =>
-            (float)((double)CurveBound(curve.MaxAcceleration, tb - ta) + k_CurveRounding * RoundingScale(curve, tb));
-
-        /// <summary>
         /// The conservative sweep of the curve from time ta (at <paramref name="pa"/>) to tb (at <paramref name="pb"/>): the chord
-        /// to cast (<paramref name="from"/> → <paramref name="to"/>) and its inflation beyond the skin. Centred on the chord it is
-        /// <see cref="CurveInflation"/>. But the curve bends one way only: its acceleration always points along gravity's
+        /// to cast (<paramref name="from"/> → <paramref name="to"/>) and its inflation beyond the skin.
+        /// <para>
+        /// Centred on the chord, the inflation is the distance bound |a|·T²/8 plus the rounding of the float samples. A sample is
+        /// <see cref="AnalyticTrajectory.PositionAt"/> at a float time, x0 + v0·t + a·t²/2 summed in float: a handful of
+        /// roundings, each at most 2⁻²⁴ of the terms, put it within 3·2⁻²⁴·S per component (√2 of that in length) of the
+        /// curve, S = <see cref="RoundingScale"/> at tb. A sample and the chord's two ends each off by that move the sample's
+        /// distance from the chord by at most twice it: 6√2·2⁻²⁴·S &lt; 16·2⁻²⁴·S. The same term covers the float times: a time
+        /// off by 2⁻²⁴·t lengthens the span by at most 2⁻²³·tb, which grows |a|·T²/8 by at most |a|·T·tb·2⁻²⁵ ≤ 2⁻²⁵·S, and
+        /// the float evaluation of the bound itself (a few 2⁻²⁴ of it, and |a|·T²/8 ≤ S/8). Without this term a launch far
+        /// from the origin (coordinates of 10⁴ and more), or a path through the origin after travelling far, has samples
+        /// outside the inflated sweep by many times the bound (InflationMarginTests).
+        /// </para>
+        /// But the curve bends one way only: its acceleration always points along gravity's
         /// <see cref="ControllerGravity.Down"/> with a size between 0 and |a| (plain gravity, or a rise or fall multiplier, all
         /// ≥ 0, or none past the terminal speed), so its distance from the chord point of the same time is
         /// −Down·∫G(t, s)·α(s) ds with the Green's function G ≥ 0 of the interval (∫G ds = (t − ta)·(tb − t)/2 ≤ T²/8): a point
@@ -386,7 +383,7 @@ namespace Touchdown
             const double shiftRounding = 1.0 / (1 << 22);
             double bound = CurveBound(curve.MaxAcceleration, tb - ta);
             double rounding = k_CurveRounding * RoundingScale(curve, tb);
-            float centred = CurveInflation(curve, ta, tb);
+            float centred = (float)(bound + rounding);
             from = pa;
             to = pb;
             Vector2 down = curve.Gravity.Down;

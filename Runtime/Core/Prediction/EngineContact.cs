@@ -90,16 +90,11 @@ namespace Touchdown
             block.TimeOfImpact = false;
             if (TimeOfImpact(ref caster, ref block, k, out hit, out hitTime, out _))
                 return true;
-            // No TOI event (or, not expected, a start within T − tolerance): the skin cast decides, as before Resolve.
+            // No TOI event (or, not expected, a start within T − tolerance): the skin cast, then Resolve's collide rule.
             double ta = block.StartTime + k * block.Step;
-            block.Casts++;
-            if (!caster.Cast(new SweepQuery(block.Positions[k], block.Positions[k + 1], block.Skin, false, (float)ta, (float)(ta + block.Step)), out hit))
+            if (!BlockSearch.CastExact(ref caster, ref block, ta, ta + block.Step, block.Positions[k], block.Positions[k + 1], out hit, out hitTime))
                 return false;
-            float fraction = hit.Fraction >= 0f ? Math.Min(hit.Fraction, 1f) : 0f;
-            hitTime = (float)(ta + fraction * block.Step);
-            if (hit.StartedInside)
-                return true;
-            return NextCollide(ref caster, ref block, k, ref hit, ref hitTime);
+            return hit.StartedInside || NextCollide(ref caster, ref block, k, ref hit, ref hitTime);
         }
 
         /// <summary>
