@@ -44,8 +44,8 @@ namespace Touchdown.Tests
                 PrimitiveStore store = world.Store;
                 for (int node = 0; node < index.Nodes; node++)
                 {
-                    Vector2 a = index.NodeAxisA[node], b = index.NodeAxisB[node];
-                    double thickness = index.NodeThickness[node];
+                    Vector2 a = index.Capsule[node].AxisA, b = index.Capsule[node].AxisB;
+                    double thickness = index.Node[node].Thickness;
                     Check(index, store, node, node, a, b, thickness, $"seed {k_Seed} world {w} node {node}");
                     nodesChecked++;
                 }
@@ -55,7 +55,7 @@ namespace Touchdown.Tests
 
         static void Check(PrimitiveBvh index, PrimitiveStore store, int root, int node, Vector2 a, Vector2 b, double thickness, string what)
         {
-            int first = index.NodeFirst[node], count = index.NodeCount[node];
+            int first = index.Node[node].First, count = index.Node[node].Count;
             if (count == 0)
             {
                 Check(index, store, root, first, a, b, thickness, what);

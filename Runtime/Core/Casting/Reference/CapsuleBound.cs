@@ -109,6 +109,99 @@ namespace Touchdown
             return t <= maxT;
         }
 
+        /// <summary>
+        /// <see cref="SegmentEntry"/> for a 2-point core, mostly without roots. The obstacle, the parallelogram P = ab ⊕ −core
+        /// (corners p0 = a − c0, p1 = p0 + e, p3 = p0 + g, p2 = p1 + g with e = b − a, g = c0 − c1) grown by the radius, lies
+        /// inside S, P's two slabs each grown by the radius; S and the obstacle differ only in P's four corner regions (where
+        /// a point lies beyond the ends of both edges meeting at the corner), S with square corners, the obstacle with the
+        /// corners' circles. The ray t·d enters S first (one division per slab). If that point lies outside every corner region,
+        /// on a grown edge within the extent of that edge or of its neighbour, it is in the obstacle too: the same time. If it
+        /// lies in a corner region, the obstacle is entered, if at all, through that corner's circle before the ray leaves the
+        /// region (the region's sides cross S only within the circle, and a ray leaves the convex S once), so the circle's
+        /// entry is the answer and a missed circle means no contact. Only a point clearly inside a corner region counts as
+        /// one; within rounding of its sides the slab entry stands, never later than the obstacle's (S holds it). Starts inside
+        /// S and nearly parallel e and g (where S reaches far past the obstacle) take <see cref="SegmentEntry"/>.
+        /// <paramref name="across"/> and <paramref name="acrossCore"/> are unit normals of e and g (any direction would keep
+        /// S a superset; these make it tight); each slab is taken over all four corners, so their rounding cannot shrink S.
+        /// </summary>
+        internal static bool ParallelogramEntry(Vector2 a, Vector2 b, Vector2 across, float radius, Span<Vector2> core, Vector2 acrossCore, Vector2 d,
+            float maxT, out float t)
+        {
+            Vector2 c0 = core[0], c1 = core[1];
+            Vector2 p0 = a - c0, p1 = b - c0, p2 = b - c1, p3 = a - c1;
+            Vector2 e = b - a, g = c0 - c1;
+            float sine = across.X * acrossCore.Y - across.Y * acrossCore.X;
+            if (!(Vector2.Dot(e, e) > 0f) || !(Vector2.Dot(g, g) > 0f) || !(Math.Abs(sine) > 0.1f))
+                return SegmentEntry(a, b, radius, core, 2, d, maxT, out t);
+
+            float w = radius + 1e-6f + 2e-6f * (L1(p0) + L1(p1) + L1(p2) + L1(p3) + L1(d) + radius);
+            float t0 = 0f, t1 = maxT;
+            t = 0f;
+            // The grown edge the ray enters S through (from edgeStart along edgeDirection) and the direction of the edges
+            // meeting it, pointing from it into P.
+            Vector2 edgeStart = default, edgeDirection = default, inward = default;
+            if (!EnterSlab(p0, p3, e, g, across, w, d, ref t0, ref t1, ref edgeStart, ref edgeDirection, ref inward) ||
+                !EnterSlab(p0, p1, g, e, acrossCore, w, d, ref t0, ref t1, ref edgeStart, ref edgeDirection, ref inward))
+            {
+                return false;
+            }
+            if (!(t0 > 0f))
+                return SegmentEntry(a, b, radius, core, 2, d, maxT, out t);
+
+            Vector2 entry = t0 * d;
+            float along = Vector2.Dot(entry - edgeStart, edgeDirection), length = Vector2.Dot(edgeDirection, edgeDirection);
+            Vector2 corner;
+            if (along < -1e-3f * length)
+                corner = edgeStart;
+            else if (along > (1f + 1e-3f) * length)
+                corner = edgeStart + edgeDirection;
+            else
+            {
+                t = t0;
+                return true; // on a grown edge, within its extent
+            }
+            if (!(Vector2.Dot(entry - corner, inward) < -1e-3f * Vector2.Dot(inward, inward)))
+            {
+                t = t0;
+                return true; // beside the neighbouring edge (or within rounding of it): in the obstacle too
+            }
+
+            float circle = float.PositiveInfinity;
+            CircleEntry(corner, w * w, d, Vector2.Dot(d, d), ref circle);
+            if (!(circle <= maxT))
+                return false; // the corner circle is missed, or met too late
+            t = Math.Max(circle, t0);
+            return true;
+        }
+
+        // One slab of P: its edges q0 → q0 + along and q2 → q2 + along with q2 = q0 + other, u (about) their unit normal.
+        // Narrows [t0, t1] to where t·d lies within the slab grown by w, and when the ray enters it later than every slab so
+        // far, keeps the grown edge it enters through and the direction from that edge into P.
+        static bool EnterSlab(Vector2 q0, Vector2 q2, Vector2 along, Vector2 other, Vector2 u, float w, Vector2 d, ref float t0, ref float t1,
+            ref Vector2 edgeStart, ref Vector2 edgeDirection, ref Vector2 inward)
+        {
+            Vector2 q1 = q0 + along, q3 = q2 + along;
+            float s0 = Vector2.Dot(q0, u), s1 = Vector2.Dot(q1, u), s2 = Vector2.Dot(q2, u), s3 = Vector2.Dot(q3, u);
+            float lo = Math.Min(Math.Min(s0, s1), Math.Min(s2, s3)) - w;
+            float hi = Math.Max(Math.Max(s0, s1), Math.Max(s2, s3)) + w;
+            float du = Vector2.Dot(d, u);
+            if (du == 0f)
+                return lo <= 0f && hi >= 0f;
+
+            float enter = (du > 0f ? lo : hi) / du, leave = (du > 0f ? hi : lo) / du;
+            if (enter > t0)
+            {
+                t0 = enter;
+                // From the low side the ray meets the edge lower along u, from the high side the other.
+                bool firstEdge = du > 0f ? s0 + s1 <= s2 + s3 : s0 + s1 >= s2 + s3;
+                edgeStart = firstEdge ? q0 : q2;
+                edgeDirection = along;
+                inward = firstEdge ? other : -other;
+            }
+            t1 = Math.Min(t1, leave);
+            return t0 <= t1;
+        }
+
         static float L1(Vector2 v) => Math.Abs(v.X) + Math.Abs(v.Y);
 
         /// <summary>Whether the origin lies within √<paramref name="r2"/> of the segment from q along <paramref name="e"/>.</summary>

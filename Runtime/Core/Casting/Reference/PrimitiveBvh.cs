@@ -11,28 +11,15 @@ namespace Touchdown
     /// </summary>
     internal sealed class PrimitiveBvh
     {
-        internal const int k_LeafSize = 4;
+        internal static readonly int k_LeafSize = int.Parse(System.Environment.GetEnvironmentVariable("TD_LEAF") ?? "4");
         internal const int k_StackSize = 64;
 
-        // Node i: bounds; a leaf (NodeCount > 0) holds Order[NodeFirst .. NodeFirst + NodeCount); an inner node has
-        // children NodeFirst and NodeFirst + 1.
-        internal Vector2[] NodeMin = Array.Empty<Vector2>();
-        internal Vector2[] NodeMax = Array.Empty<Vector2>();
-        internal int[] NodeFirst = Array.Empty<int>();
-        internal int[] NodeCount = Array.Empty<int>();
+        // Node i: bounds; a leaf (Count > 0) holds Order[First .. First + Count); an inner node has children First and First + 1.
+        // Each node's fields lie together (one or two cache lines per sibling pair), as a query reads them together.
+        internal BvhNode[] Node = Array.Empty<BvhNode>();
+        internal BvhCapsule[] Capsule = Array.Empty<BvhCapsule>();
         internal int[] Order = Array.Empty<int>();
 
-        // Node i's bounding disc: the centre of its box and a radius reaching the box's corners (the box holds every primitive of
-        // the subtree, radius and rounding pad included), for the query's bound on a node much smaller than the probe.
-        internal Vector2[] NodeCenter = Array.Empty<Vector2>();
-        internal float[] NodeRadius = Array.Empty<float>();
-
-        // Node i's bounding capsule: the segment NodeAxisA–NodeAxisB between its extreme vertices along the box's longer side,
-        // and NodeThickness, the farthest any primitive of the subtree reaches from it (radius and a rounding pad included).
-        // Thin for a run of chain segments however long the run, where the disc grows with its length.
-        internal Vector2[] NodeAxisA = Array.Empty<Vector2>();
-        internal Vector2[] NodeAxisB = Array.Empty<Vector2>();
-        internal float[] NodeThickness = Array.Empty<float>();
         internal int Nodes;
 
         /// <summary>Grows the arrays so a tree over <paramref name="primitiveCount"/> primitives fits.</summary>
@@ -43,15 +30,8 @@ namespace Touchdown
 
             int capacity = Math.Max(primitiveCount, 2 * Order.Length);
             Order = new int[capacity];
-            NodeMin = new Vector2[2 * capacity];
-            NodeMax = new Vector2[2 * capacity];
-            NodeFirst = new int[2 * capacity];
-            NodeCount = new int[2 * capacity];
-            NodeCenter = new Vector2[2 * capacity];
-            NodeRadius = new float[2 * capacity];
-            NodeAxisA = new Vector2[2 * capacity];
-            NodeAxisB = new Vector2[2 * capacity];
-            NodeThickness = new float[2 * capacity];
+            Node = new BvhNode[2 * capacity];
+            Capsule = new BvhCapsule[2 * capacity];
         }
 
         /// <summary>Rebuilds the tree over every primitive of <paramref name="store"/> (after <see cref="Reserve"/>).</summary>
@@ -80,17 +60,18 @@ namespace Touchdown
                 cmax = Vector2.Max(cmax, c);
             }
 
-            NodeMin[node] = min;
-            NodeMax[node] = max;
+            ref BvhNode n = ref Node[node];
+            n.Min = min;
+            n.Max = max;
             // Half the diagonal, widened by more than the float rounding of the centre and of the length itself.
-            NodeCenter[node] = 0.5f * (min + max);
             float size = Math.Max(Math.Max(Math.Abs(min.X), Math.Abs(min.Y)), Math.Max(Math.Abs(max.X), Math.Abs(max.Y)));
-            NodeRadius[node] = 0.5f * Vector2.Distance(min, max) * (1f + 1e-6f) + 1e-6f * size;
+            n.Radius = 0.5f * Vector2.Distance(min, max) * (1f + 1e-6f) + 1e-6f * size;
             BoundingCapsule(store, node, lo, hi, max.X - min.X >= max.Y - min.Y, size);
             if (hi - lo <= k_LeafSize)
             {
-                NodeFirst[node] = lo;
-                NodeCount[node] = hi - lo;
+                n.First = lo;
+                n.Count = hi - lo;
+                Capsule[node].AnyPrimitive = Order[lo];
                 return;
             }
 
@@ -99,10 +80,11 @@ namespace Touchdown
             Select(store, lo, hi - 1, mid, axis);
             int left = Nodes;
             Nodes += 2;
-            NodeFirst[node] = left;
-            NodeCount[node] = 0;
+            n.First = left;
+            n.Count = 0;
             BuildNode(store, left, lo, mid);
             BuildNode(store, left + 1, mid, hi);
+            Capsule[node].AnyPrimitive = Capsule[left].AnyPrimitive;
         }
 
         /// <summary>
@@ -151,9 +133,12 @@ namespace Touchdown
                 }
             }
 
-            NodeAxisA[node] = a;
-            NodeAxisB[node] = b;
-            NodeThickness[node] = (float)(thickness * (1.0 + 1e-6) + 1e-5 + 2e-6 * size);
+            ref BvhCapsule n = ref Capsule[node];
+            n.AxisA = a;
+            n.AxisB = b;
+            Node[node].Thickness = (float)(thickness * (1.0 + 1e-6) + 1e-5 + 2e-6 * size);
+            double length = Math.Sqrt(ee);
+            n.Across = length > 0.0 ? new Vector2((float)(-ey / length), (float)(ex / length)) : new Vector2(0f, 1f);
         }
 
         // Quickselect (Hoare partition): afterwards Order[k] holds the k-th smallest centroid key and everything left of it is
@@ -196,14 +181,6 @@ namespace Touchdown
                 else
                     return;
             }
-        }
-
-        /// <summary>The first primitive of <paramref name="node"/>'s subtree (its leftmost leaf's first entry).</summary>
-        internal int AnyPrimitive(int node)
-        {
-            while (NodeCount[node] == 0)
-                node = NodeFirst[node];
-            return Order[NodeFirst[node]];
         }
 
         static uint Next(ref uint state)

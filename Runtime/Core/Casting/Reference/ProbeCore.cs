@@ -15,6 +15,9 @@ namespace Touchdown
         internal readonly float Radius;
         internal readonly Vector2 HalfExtent;
 
+        /// <summary>A unit normal of a 2-point core's segment (default otherwise), for <see cref="CapsuleBound.ParallelogramEntry"/>.</summary>
+        internal readonly Vector2 Across;
+
         ProbeCore(int count, Vector2 v0, Vector2 v1, Vector2 v2, Vector2 v3, float radius, Vector2 halfExtent)
         {
             Count = count;
@@ -24,6 +27,9 @@ namespace Touchdown
             V3 = v3;
             Radius = radius;
             HalfExtent = halfExtent;
+            Vector2 along = v1 - v0;
+            float length = along.Length();
+            Across = count == 2 && length > 0f ? new Vector2(-along.Y, along.X) / length : default;
         }
 
         internal static ProbeCore From(in ProbeShape shape)

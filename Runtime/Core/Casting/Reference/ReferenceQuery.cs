@@ -46,6 +46,7 @@ namespace Touchdown
             Span<int> stack = stackalloc int[PrimitiveBvh.k_StackSize];
             Span<float> stackEntry = stackalloc float[PrimitiveBvh.k_StackSize];
             int coreCount = probe.CopyTo(core);
+            Vector2 acrossCore = probe.Across;
 
             // The slab tests divide by the sweep's components once per cast, not once per box.
             var inv = new Vector2(Inverse(d.X), Inverse(d.Y));
@@ -60,7 +61,9 @@ namespace Touchdown
             Vector2 boundA = default, boundB = default;
             bool bestInside = false;
             int top = 0;
-            if (SlabEntry(index.NodeMin[0] - reach, index.NodeMax[0] + reach, start, inv, bestT, out float rootEntry))
+            BvhNode[] nodes = index.Node;
+            BvhCapsule[] capsules = index.Capsule;
+            if (SlabEntry(nodes[0].Min - reach, nodes[0].Max + reach, start, inv, bestT, out float rootEntry))
             {
                 stack[top] = 0;
                 stackEntry[top++] = rootEntry;
@@ -75,17 +78,21 @@ namespace Touchdown
                 if (stackEntry[top] > bestT || (conservative && bestPrimitive >= 0 && stackEntry[top] >= bestT))
                     continue;
 
-                if (conservative && coreCount <= 2 && index.NodeThickness[node] < k_TinyPrimitive * reachMax)
+                ref BvhNode current = ref nodes[node];
+                if (conservative && coreCount <= 2 && current.Thickness < k_TinyPrimitive * reachMax)
                 {
                     // A whole subtree thin beside the probe (a run of centimetre segments under a metre-sized probe, however
                     // long): as for a tiny primitive below, the entry of its bounding capsule stands for all of it, the probe
                     // grown by at most the capsule's diameter across, a superset the sweep contract allows.
-                    Vector2 axisA = index.NodeAxisA[node] - start, axisB = index.NodeAxisB[node] - start;
-                    if (CapsuleBound.SegmentEntry(axisA, axisB, index.NodeThickness[node] + probeRadius, core, coreCount, d, bestT, out float nodeT) &&
+                    ref BvhCapsule capsule = ref capsules[node];
+                    Vector2 axisA = capsule.AxisA - start, axisB = capsule.AxisB - start;
+                    float nodeT;
+                    if ((coreCount == 2 ? CapsuleBound.ParallelogramEntry(axisA, axisB, capsule.Across, current.Thickness + probeRadius, core, acrossCore, d, bestT, out nodeT) :
+                            CapsuleBound.SegmentEntry(axisA, axisB, current.Thickness + probeRadius, core, coreCount, d, bestT, out nodeT)) &&
                         (bestPrimitive < 0 || nodeT < bestT))
                     {
                         bestT = nodeT;
-                        bestPrimitive = index.AnyPrimitive(node);
+                        bestPrimitive = capsule.AnyPrimitive;
                         bestFromBound = true;
                         boundA = axisA;
                         boundB = axisB;
@@ -97,13 +104,13 @@ namespace Touchdown
                     continue;
                 }
 
-                int first = index.NodeFirst[node];
-                int count = index.NodeCount[node];
+                int first = current.First;
+                int count = current.Count;
                 if (count == 0)
                 {
                     // Push the farther child first so the nearer one is swept first and tightens bestT sooner.
-                    bool hitL = ChildEntry(index, first, start, reach, inv, core, coreCount, probeRadius, d, bestT, conservative ? 0f : reachMax, out float tL);
-                    bool hitR = ChildEntry(index, first + 1, start, reach, inv, core, coreCount, probeRadius, d, bestT, conservative ? 0f : reachMax, out float tR);
+                    bool hitL = ChildEntry(ref nodes[first], ref capsules[first], start, reach, inv, core, coreCount, acrossCore, probeRadius, d, bestT, conservative ? 0f : reachMax, out float tL);
+                    bool hitR = ChildEntry(ref nodes[first + 1], ref capsules[first + 1], start, reach, inv, core, coreCount, acrossCore, probeRadius, d, bestT, conservative ? 0f : reachMax, out float tR);
                     if (hitL && hitR)
                     {
                         bool leftNearer = tL <= tR;
@@ -132,7 +139,21 @@ namespace Touchdown
                     }
 
                     float bound = store.BoundRadius[p];
-                    if (coreCount <= 2 && bound < k_SmallPrimitive * reachMax)
+                    bool small = coreCount <= 2 && bound < k_SmallPrimitive * reachMax;
+                    int n = store.VertexCount[p];
+                    int firstPoint = store.First[p];
+                    if (small && !conservative && coreCount == 2 && n == 2)
+                    {
+                        // An exact sweep of a capsule core past a segment much smaller than the probe: the segment's own bound
+                        // (tighter than its disc) says whether its narrow phase could reach it by the best hit.
+                        Vector2 a = store.Points[firstPoint], b = store.Points[firstPoint + 1];
+                        if (!CapsuleBound.ParallelogramEntry(a - start, b - start, UnitNormal(b - a), store.Radius[p] + probeRadius, core, acrossCore, d,
+                                bestT, out _))
+                        {
+                            continue;
+                        }
+                    }
+                    else if (small)
                     {
                         // A primitive much smaller than the probe: first its bounding disc, reached no later than the primitive.
                         Vector2 centre = store.BoundCenter[p] - start;
@@ -157,14 +178,6 @@ namespace Touchdown
                         }
                     }
 
-                    int n = store.VertexCount[p];
-                    int firstPoint = store.First[p];
-                    if (!conservative && bestPrimitive >= 0 && n == 2 && coreCount == 2 && bound < k_SmallPrimitive * reachMax &&
-                        !CapsuleBound.SegmentEntry(store.Points[firstPoint] - start, store.Points[firstPoint + 1] - start, store.Radius[p] + probeRadius,
-                            core, coreCount, d, bestT, out _))
-                    {
-                        continue; // a small segment the capsule core cannot reach by the best hit: its narrow phase could not beat it
-                    }
                     if (n == 2)
                     {
                         if (!ClipSegment(store.Points[firstPoint], store.Points[firstPoint + 1], start, d, reach, target))
@@ -237,15 +250,17 @@ namespace Touchdown
         /// beside a round probe end: under a metre-sized probe, runs of centimetre segments are then swept in the order the
         /// probe really meets them, so the first narrow phases find the contact and the rest are pruned.
         /// </summary>
-        static bool ChildEntry(PrimitiveBvh index, int node, Vector2 start, Vector2 reach, Vector2 inv, Span<Vector2> core, int coreCount,
-            float probeRadius, Vector2 d, float bestT, float reachMax, out float entry)
+        static bool ChildEntry(ref BvhNode node, ref BvhCapsule capsule, Vector2 start, Vector2 reach, Vector2 inv, Span<Vector2> core, int coreCount,
+            Vector2 acrossCore, float probeRadius, Vector2 d, float bestT, float reachMax, out float entry)
         {
-            if (!SlabEntry(index.NodeMin[node] - reach, index.NodeMax[node] + reach, start, inv, bestT, out entry))
+            if (!SlabEntry(node.Min - reach, node.Max + reach, start, inv, bestT, out entry))
                 return false;
-            if (coreCount > 2 || !(index.NodeRadius[node] < k_SmallPrimitive * reachMax))
+            if (coreCount > 2 || !(node.Radius < k_SmallPrimitive * reachMax))
                 return true;
-            if (!CapsuleBound.SegmentEntry(index.NodeAxisA[node] - start, index.NodeAxisB[node] - start, index.NodeThickness[node] + probeRadius,
-                    core, coreCount, d, bestT, out float bound))
+            float bound;
+            if (coreCount == 2 ? !CapsuleBound.ParallelogramEntry(capsule.AxisA - start, capsule.AxisB - start, capsule.Across, node.Thickness + probeRadius,
+                    core, acrossCore, d, bestT, out bound) :
+                !CapsuleBound.SegmentEntry(capsule.AxisA - start, capsule.AxisB - start, node.Thickness + probeRadius, core, coreCount, d, bestT, out bound))
                 return false;
             entry = Math.Max(entry, bound);
             return true;
@@ -297,6 +312,12 @@ namespace Touchdown
         // Once per cast, so inline here rather than through FiniteMath: |x| ≤ limit is false for NaN and ±∞, and x − x is 0
         // exactly for finite x, NaN otherwise.
         static bool IsWithin(Vector2 v) => Math.Abs(v.X) <= ReferenceWorld.MaxCoordinate && Math.Abs(v.Y) <= ReferenceWorld.MaxCoordinate;
+
+        static Vector2 UnitNormal(Vector2 v)
+        {
+            float length = v.Length();
+            return length > 0f ? new Vector2(-v.Y, v.X) / length : new Vector2(1f, 0f);
+        }
 
         static bool IsFinite(Vector2 v) => v.X - v.X == 0f && v.Y - v.Y == 0f;
 
