@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace Touchdown
 {
@@ -250,6 +251,7 @@ namespace Touchdown
         /// beside a round probe end: under a metre-sized probe, runs of centimetre segments are then swept in the order the
         /// probe really meets them, so the first narrow phases find the contact and the rest are pruned.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool ChildEntry(ref BvhNode node, ref BvhCapsule capsule, Vector2 start, Vector2 reach, Vector2 inv, Span<Vector2> core, int coreCount,
             Vector2 acrossCore, float probeRadius, Vector2 d, float bestT, float reachMax, out float entry)
         {
@@ -329,6 +331,7 @@ namespace Touchdown
         /// cast (0 for a component too small to divide by, which is treated as zero: the segment never leaves that slab's
         /// coordinate): true when they meet, with the entry t.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
         {
             float t0 = 0f, t1 = maxT;
