@@ -86,17 +86,14 @@ namespace Touchdown
                     // long): as for a tiny primitive below, the entry of its bounding capsule stands for all of it, the probe
                     // grown by at most the capsule's diameter across, a superset the sweep contract allows.
                     ref BvhCapsule capsule = ref capsules[node];
-                    Vector2 axisA = capsule.AxisA - start, axisB = capsule.AxisB - start;
-                    float nodeT;
-                    if ((coreCount == 2 ? CapsuleBound.ParallelogramEntry(axisA, axisB, capsule.Across, current.Thickness + probeRadius, core, acrossCore, d, bestT, out nodeT) :
-                            CapsuleBound.SegmentEntry(axisA, axisB, current.Thickness + probeRadius, core, coreCount, d, bestT, out nodeT)) &&
+                    if (CapsuleEntry(ref capsule, current.Thickness + probeRadius, start, core, coreCount, acrossCore, d, bestT, out float nodeT) &&
                         (bestPrimitive < 0 || nodeT < bestT))
                     {
                         bestT = nodeT;
                         bestPrimitive = capsule.AnyPrimitive;
                         bestFromBound = true;
-                        boundA = axisA;
-                        boundB = axisB;
+                        boundA = capsule.AxisA - start;
+                        boundB = capsule.AxisB - start;
                         bestInside = nodeT <= 0f;
                         if (bestT <= 0f)
                             break; // nothing can be reached before the start
@@ -259,13 +256,23 @@ namespace Touchdown
                 return false;
             if (coreCount > 2 || !(node.Radius < k_SmallPrimitive * reachMax))
                 return true;
-            float bound;
-            if (coreCount == 2 ? !CapsuleBound.ParallelogramEntry(capsule.AxisA - start, capsule.AxisB - start, capsule.Across, node.Thickness + probeRadius,
-                    core, acrossCore, d, bestT, out bound) :
-                !CapsuleBound.SegmentEntry(capsule.AxisA - start, capsule.AxisB - start, node.Thickness + probeRadius, core, coreCount, d, bestT, out bound))
+            if (!CapsuleEntry(ref capsule, node.Thickness + probeRadius, start, core, coreCount, acrossCore, d, bestT, out float bound))
                 return false;
             entry = Math.Max(entry, bound);
             return true;
+        }
+
+        /// <summary>
+        /// When the probe core first comes within <paramref name="radius"/> of a subtree's bounding-capsule axis: by
+        /// <see cref="CapsuleBound.ParallelogramEntry"/> for a 2-point core, by <see cref="CapsuleBound.SegmentEntry"/> otherwise.
+        /// </summary>
+        static bool CapsuleEntry(ref BvhCapsule capsule, float radius, Vector2 start, Span<Vector2> core, int coreCount, Vector2 acrossCore, Vector2 d,
+            float maxT, out float t)
+        {
+            Vector2 a = capsule.AxisA - start, b = capsule.AxisB - start;
+            return coreCount == 2
+                ? CapsuleBound.ParallelogramEntry(a, b, capsule.Across, radius, core, acrossCore, d, maxT, out t)
+                : CapsuleBound.SegmentEntry(a, b, radius, core, coreCount, d, maxT, out t);
         }
 
         /// <summary>
@@ -315,6 +322,7 @@ namespace Touchdown
         // exactly for finite x, NaN otherwise.
         static bool IsWithin(Vector2 v) => Math.Abs(v.X) <= ReferenceWorld.MaxCoordinate && Math.Abs(v.Y) <= ReferenceWorld.MaxCoordinate;
 
+        // A unit normal of v for the slab bounds ((1, 0) for a zero vector: any direction keeps them valid).
         static Vector2 UnitNormal(Vector2 v)
         {
             float length = v.Length();
