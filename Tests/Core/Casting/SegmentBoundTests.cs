@@ -16,6 +16,10 @@ namespace Touchdown.Tests
         const int k_Seed = 20261218;
         const int k_Cases = 1500;
 
+        // How far outside the radius a bound may say the core enters: the bounds widen the radius by 10⁻⁶ + 2·10⁻⁶ of the
+        // coordinates (up to about 10⁻⁴ here), and a corner circle by that twice (GrazingBoundTests shows why).
+        const double k_Slack = 2e-4;
+
         [Test]
         public void SegmentEntry_IsNeverLaterThanTheFirstTouch_AndCloseToIt()
         {
@@ -43,16 +47,16 @@ namespace Touchdown.Tests
                 {
                     // Never within the radius: a bound may still report a grazing entry within float noise, never a deep one.
                     if (reported)
-                        Assert.That(Gap(a, b, core[0], coreCount == 1 ? core[0] : core[1], t * (Vector2d)d), Is.LessThan(radius + 1e-4), what);
+                        Assert.That(Gap(a, b, core[0], coreCount == 1 ? core[0] : core[1], t * (Vector2d)d), Is.LessThan(radius + k_Slack), what);
                     continue;
                 }
                 touching++;
                 Assert.That(reported, Is.True, what + ": the core touches at " + truth);
                 Assert.That(t, Is.LessThanOrEqualTo(truth + 1e-9), what + ": a bound never later than the touch");
-                // Close to it: where the bound enters, the core is still within float noise of the radius (the bound widens the
-                // radius by about 2·10⁻⁶ of the coordinates), unless the core started within it.
+                // Close to it: where the bound enters, the core is still within float noise of the radius (k_Slack), unless the
+                // core started within it.
                 if (truth > 0)
-                    Assert.That(Gap(a, b, core[0], coreCount == 1 ? core[0] : core[1], t * (Vector2d)d), Is.LessThan(radius + 1e-4), what + ": and close to it");
+                    Assert.That(Gap(a, b, core[0], coreCount == 1 ? core[0] : core[1], t * (Vector2d)d), Is.LessThan(radius + k_Slack), what + ": and close to it");
             }
             Assert.That(touching, Is.GreaterThan(k_Cases / 5));
         }
@@ -87,7 +91,7 @@ namespace Touchdown.Tests
                 {
                     // Never within the radius by maxT: a bound may still report a grazing entry within float noise, never a deep one.
                     if (reported)
-                        Assert.That(Gap(a, b, core[0], core[1], t * (Vector2d)d), Is.LessThan(radius + 1e-4), what);
+                        Assert.That(Gap(a, b, core[0], core[1], t * (Vector2d)d), Is.LessThan(radius + k_Slack), what);
                     else
                         missed++;
                     continue;
@@ -99,7 +103,7 @@ namespace Touchdown.Tests
                 {
                     // Tight: where it says the core enters, the core is within float noise of the radius (a looser bound would
                     // still be valid, but would order and prune subtrees worse).
-                    Assert.That(Gap(a, b, core[0], core[1], t * (Vector2d)d), Is.LessThan(radius + 1e-4), what + ": and close to it");
+                    Assert.That(Gap(a, b, core[0], core[1], t * (Vector2d)d), Is.LessThan(radius + k_Slack), what + ": and close to it");
                     // Where the core first touches at an end of either segment beside the other's end, the entry is on a
                     // corner circle of the parallelogram: most of these cases, as the segments are short.
                     if (EndToEnd(a, b, core[0], core[1], truth * (Vector2d)d, radius))

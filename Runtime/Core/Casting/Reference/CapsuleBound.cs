@@ -22,7 +22,8 @@ namespace Touchdown
         /// </summary>
         internal static bool Entry(Vector2 a, Vector2 b, float radius, Vector2 d, float maxT, out float t)
         {
-            radius += 1e-6f + 2e-6f * (Math.Abs(a.X) + Math.Abs(a.Y) + Math.Abs(b.X) + Math.Abs(b.Y) + Math.Abs(d.X) + Math.Abs(d.Y) + radius);
+            float widen = 1e-6f + 2e-6f * (Math.Abs(a.X) + Math.Abs(a.Y) + Math.Abs(b.X) + Math.Abs(b.Y) + Math.Abs(d.X) + Math.Abs(d.Y) + radius);
+            radius += widen;
             Vector2 e = b - a;
             float ee = Vector2.Dot(e, e);
             float u = ee > 0f ? Math.Clamp(-Vector2.Dot(a, e) / ee, 0f, 1f) : 0f;
@@ -35,10 +36,11 @@ namespace Touchdown
 
             t = float.PositiveInfinity;
             float dd = Vector2.Dot(d, d);
-            CircleEntry(a, r2, d, dd, ref t);
+            float end2 = EndCircle(radius, widen);
+            CircleEntry(a, end2, d, dd, ref t);
             if (ee > 0f)
             {
-                CircleEntry(b, r2, d, dd, ref t);
+                CircleEntry(b, end2, d, dd, ref t);
                 SideEntry(a, e, ee, new Vector2(-e.Y, e.X) / (float)Math.Sqrt(ee), radius, d, ref t); // the side facing the origin
             }
 
@@ -78,7 +80,8 @@ namespace Touchdown
             // g = c0 − c1). Each corner and each edge is shared by two of the capsules, so each is swept once; the radius is
             // widened by at least what each capsule's own Entry would add.
             Vector2 p0 = a - c0, p1 = b - c0, p2 = b - c1, p3 = a - c1;
-            radius += 1e-6f + 2e-6f * (L1(p0) + L1(p1) + L1(p2) + L1(p3) + L1(d) + radius);
+            float widen = 1e-6f + 2e-6f * (L1(p0) + L1(p1) + L1(p2) + L1(p3) + L1(d) + radius);
+            radius += widen;
             float r2 = radius * radius;
             Vector2 e = b - a, g = c0 - c1;
             float ee = Vector2.Dot(e, e), gg = Vector2.Dot(g, g);
@@ -90,10 +93,11 @@ namespace Touchdown
 
             t = float.PositiveInfinity;
             float dd = Vector2.Dot(d, d);
-            CircleEntry(p0, r2, d, dd, ref t);
-            CircleEntry(p1, r2, d, dd, ref t);
-            CircleEntry(p2, r2, d, dd, ref t);
-            CircleEntry(p3, r2, d, dd, ref t);
+            float corner2 = EndCircle(radius, widen);
+            CircleEntry(p0, corner2, d, dd, ref t);
+            CircleEntry(p1, corner2, d, dd, ref t);
+            CircleEntry(p2, corner2, d, dd, ref t);
+            CircleEntry(p3, corner2, d, dd, ref t);
             if (ee > 0f)
             {
                 var n = new Vector2(-e.Y, e.X) / (float)Math.Sqrt(ee);
@@ -118,9 +122,12 @@ namespace Touchdown
         /// on a grown edge within the extent of that edge or of its neighbour, it is in the obstacle too: the same time. If it
         /// lies in a corner region, the obstacle is entered, if at all, through that corner's circle before the ray leaves the
         /// region (the region's sides cross S only within the circle, and a ray leaves the convex S once), so the circle's
-        /// entry is the answer and a missed circle means no contact. Only a point clearly inside a corner region counts as
-        /// one; within rounding of its sides the slab entry stands, never later than the obstacle's (S holds it). Starts inside
-        /// S and nearly parallel e and g (where S reaches far past the obstacle) take <see cref="SegmentEntry"/>.
+        /// entry is the answer and a missed circle means no contact. The circle is grown by the widening once more
+        /// (<see cref="EndCircle"/>): a ray nearly along an edge leaves the region next to the point where its side, the
+        /// grown edge and the circle meet, and there float rounding alone would decide whether it grazes the circle. Only a
+        /// point clearly inside a corner region counts as one; within rounding of its sides the slab entry stands, never later
+        /// than the obstacle's (S holds it). Starts inside S and nearly parallel e and g (where S reaches far past the
+        /// obstacle) take <see cref="SegmentEntry"/>.
         /// <paramref name="across"/> and <paramref name="acrossCore"/> are unit normals of e and g (any direction would keep
         /// S a superset; these make it tight); each slab is taken over all four corners, so their rounding cannot shrink S.
         /// </summary>
@@ -134,7 +141,8 @@ namespace Touchdown
             if (!(Vector2.Dot(e, e) > 0f) || !(Vector2.Dot(g, g) > 0f) || !(Math.Abs(sine) > 0.1f))
                 return SegmentEntry(a, b, radius, core, 2, d, maxT, out t);
 
-            float w = radius + 1e-6f + 2e-6f * (L1(p0) + L1(p1) + L1(p2) + L1(p3) + L1(d) + radius);
+            float widen = 1e-6f + 2e-6f * (L1(p0) + L1(p1) + L1(p2) + L1(p3) + L1(d) + radius);
+            float w = radius + widen;
             float t0 = 0f, t1 = maxT;
             t = 0f;
             // The grown edge the ray enters S through (from edgeStart along edgeDirection) and the direction of the edges
@@ -167,7 +175,7 @@ namespace Touchdown
             }
 
             float circle = float.PositiveInfinity;
-            CircleEntry(corner, w * w, d, Vector2.Dot(d, d), ref circle);
+            CircleEntry(corner, EndCircle(w, widen), d, Vector2.Dot(d, d), ref circle);
             if (!(circle <= maxT))
                 return false; // the corner circle is missed, or met too late
             t = Math.Max(circle, t0);
@@ -279,15 +287,23 @@ namespace Touchdown
 
         static float Orientation(Vector2 a, Vector2 b, Vector2 c) => (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
 
-        // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r² > 0 (outside), discriminant a·r² − (d × v)²; the entry
-        // root written c / (h + √disc) stays accurate when the ray grazes.
+        // |t·d − v|² = r²: a·t² − 2·h·t + c = 0 with h = d·v, c = |v|² − r², discriminant a·r² − (d × v)²; the entry
+        // root written c / (h + √disc) stays accurate when the ray grazes. c ≤ 0 (the start within an end circle grown
+        // beyond the sides, see EndCircle) gives 0.
         static void CircleEntry(Vector2 v, float r2, Vector2 d, float dd, ref float t)
         {
             float h = Vector2.Dot(d, v);
             float cross = d.X * v.Y - d.Y * v.X;
             float disc = dd * r2 - cross * cross;
             if (h > 0f && disc >= 0f)
-                t = Math.Min(t, (Vector2.Dot(v, v) - r2) / (h + (float)Math.Sqrt(disc)));
+                t = Math.Min(t, Math.Max(0f, (Vector2.Dot(v, v) - r2) / (h + (float)Math.Sqrt(disc))));
         }
+
+        // The squared radius of an end (corner) circle: the sides' widened radius grown by the widening once more. A ray
+        // nearly along a side that crosses the side's line at its end meets the circle there at a tangent, so in float the
+        // side's extent test and the circle's discriminant could both reject it, and the whole entry would be lost (or a
+        // later piece reported). Every such ray passes the end within rounding of the widened radius, far inside this one;
+        // the circle's entry stays no later than the obstacle's, which lies inside it.
+        static float EndCircle(float radius, float widen) => (radius + widen) * (radius + widen);
     }
 }
