@@ -11,7 +11,7 @@ namespace Touchdown
     /// </summary>
     internal sealed class PrimitiveBvh
     {
-        internal static readonly int k_LeafSize = int.Parse(System.Environment.GetEnvironmentVariable("TD_LEAF") ?? "4");
+        internal const int k_LeafSize = 4;
         internal const int k_StackSize = 64;
 
         // Node i: bounds; a leaf (Count > 0) holds Order[First .. First + Count); an inner node has children First and First + 1.
