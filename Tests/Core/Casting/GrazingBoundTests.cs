@@ -53,6 +53,28 @@ namespace Touchdown.Tests
             Assert.That(touching, Is.GreaterThan(k_Cases / 3), "enough rays reach the radius");
         }
 
+        [Test]
+        public void Cast_CapsuleSlidingPastASmallSegmentsEnd_FindsTheGrazingContact()
+        {
+            // One of the cases found by sweeping capsules as above past a segment much smaller than the probe: the probe's
+            // side meets the segment's end 2·10⁻⁵ deep by the end of the sweep, a contact the narrow phase reports, and the
+            // segment's own bound must not prune it.
+            var a = new Vector2(-0.6682648f, -0.7828528f);
+            var b = new Vector2(-0.4700667f, -0.8726109f);
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { a, b }, twoSided: false);
+            var size = new Vector2(0.65343547f, 2.106925f);
+            var end = new Vector2(-0.6696766f, 0.3031381f);
+            float radius = 0.5f * size.X, half = 0.5f * size.Y - radius; // the capsule's core segment (0, ±half) and radius
+            double truth = Truth(a, b, new Vector2(0f, -half), new Vector2(0f, half), radius, end);
+
+            bool hit = new ReferenceCaster(world, ProbeShape.Capsule(size)).Cast(new SweepQuery(Vector2.Zero, end, 0f, false), out CastHit found);
+
+            Assert.That(truth, Is.GreaterThan(0.5).And.LessThan(0.7), "the probe first touches the segment mid-sweep");
+            Assert.That(hit, Is.True, "the sweep reports the contact at " + truth);
+            Assert.That(found.Fraction, Is.EqualTo(truth).Within(1e-5));
+        }
+
         // A ray nearly along one edge of P = ab ⊕ −core (slope k below it, 10⁻⁵..10⁻²), passing that edge's corner at the bound's
         // widened radius plus a hair (10⁻⁹..10⁻⁶ of the coordinates), so it sinks into the true radius a little along the edge.
         static void Case(Random random, bool point, out Vector2 a, out Vector2 b, out Vector2 across, out float radius, Span<Vector2> core,
