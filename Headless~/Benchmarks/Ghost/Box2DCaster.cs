@@ -30,6 +30,9 @@ namespace Touchdown.Benchmarks
         readonly Native.RayHit[] m_Rays;
         readonly Native.Proxy m_Probe;
         readonly bool m_IsPoint;
+        readonly Vector2 m_HalfExtent;
+        readonly IntPtr[] m_Found;
+        readonly float m_BoundingRadius;
 
         /// <summary>Creates a caster that sweeps <paramref name="probe"/> through <paramref name="level"/>.</summary>
         /// <param name="level">The Box2D world and its fixture table.</param>
@@ -73,6 +76,9 @@ namespace Touchdown.Benchmarks
                     break;
             }
             m_Probe = B2Geometry.MakeProxy(points.Slice(0, count), radius);
+            m_HalfExtent = count == 1 ? new Vector2(radius) : new Vector2(MathF.Abs(points[0].X), MathF.Abs(points[0].Y)) + new Vector2(radius);
+            m_Found = new IntPtr[64];
+            m_BoundingRadius = count == 1 ? radius : m_HalfExtent.Length();
             m_IsPoint = probe.Kind == CastShape.Ray || (count == 1 && radius == 0f);
         }
 
@@ -91,9 +97,94 @@ namespace Touchdown.Benchmarks
                 return Ray(start, query.End, out hit);
 
             if (!m_Level.World.Sweep(m_Probe, start, query.End, inflation, query.Conservative, out Native.SweepHit h))
-                return false;
+                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, out hit);
             hit = new CastHit(new Vector2(h.Px, h.Py), new Vector2(h.Nx, h.Ny), start + h.Fraction * d, h.Fraction, (int)h.UserId, h.StartedInside != 0);
             return true;
+        }
+
+        /// <summary>
+        /// The rest of a time-of-impact question whose sweep missed (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's
+        /// time-of-impact solver as the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture the broad phase
+        /// finds within the target plus the tolerance of the sweep, each gap a <c>b2Distance</c> between the fixture's core and
+        /// the probe. The earliest stop is reported as it is (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// </summary>
+        bool Impact(in SweepQuery query, out CastHit hit)
+        {
+            hit = default;
+            float tolerance = query.ImpactTolerance;
+            float target = MathF.Max(query.Inflation, 0f) + tolerance;
+            Vector2 start = query.Start, end = query.End, d = end - start;
+            Vector2 extent = m_HalfExtent + new Vector2(target + tolerance);
+            int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, end) - extent, Vector2.Max(start, end) + extent, m_Found), m_Found.Length);
+            float bestT = float.PositiveInfinity;
+            int best = -1;
+            Vector2 bestNormal = default, bestPoint = default;
+            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
+            for (int i = 0; i < found; i++)
+            {
+                int index = m_Level.IndexOf(m_Found[i]);
+                if (index < 0 || !(PathDistance(m_Level.Core(index), start, end) - m_BoundingRadius < target + tolerance))
+                    continue; // the probe never comes within T + tolerance of this fixture, so the solver cannot stop on it
+                var solver = new EngineTimeOfImpact(start, end, target, tolerance);
+                Vector2 point = default;
+                while (solver.Next(out Vector2 pose))
+                {
+                    Native.DistanceOutput o = B2Geometry.Distance(m_Level.Core(index), identity, m_Probe, B2Geometry.Transform(pose));
+                    var a = new Vector2(o.Ax, o.Ay);
+                    Vector2 n = new Vector2(o.Bx, o.By) - a;
+                    float length = n.Length();
+                    solver.Measure(length > 0f ? o.Distance : 0f, length > 0f ? n / length : default);
+                    point = a; // the last measurement is the stop's
+                }
+
+                if (solver.Stopped && solver.Fraction < bestT)
+                {
+                    bestT = solver.Fraction;
+                    best = index;
+                    bestNormal = solver.Normal;
+                    bestPoint = point;
+                }
+            }
+
+            if (best < 0)
+                return false;
+            hit = CastHit.TimeOfImpactStop(bestPoint, bestNormal, start + bestT * d, bestT, best + 1);
+            return true;
+        }
+
+        /// <summary>Distance from the probe centre's path a → b to a fixture's core outline (0 where the path crosses it).</summary>
+        static unsafe float PathDistance(in Native.Proxy core, Vector2 a, Vector2 b)
+        {
+            float best = float.PositiveInfinity;
+            int count = core.Count;
+            for (int k = 0; k < count; k++)
+            {
+                int next = count == 1 ? k : (k + 1) % count;
+                var p = new Vector2(core.V[2 * k], core.V[2 * k + 1]);
+                var q = new Vector2(core.V[2 * next], core.V[2 * next + 1]);
+                best = MathF.Min(best, SegmentDistance(a, b, p, q));
+                if (count == 2)
+                    break;
+            }
+            return best;
+        }
+
+        static float SegmentDistance(Vector2 a, Vector2 b, Vector2 p, Vector2 q)
+        {
+            float Cross(Vector2 u, Vector2 v) => u.X * v.Y - u.Y * v.X;
+            Vector2 ab = b - a, pq = q - p;
+            float d1 = Cross(ab, p - a), d2 = Cross(ab, q - a), d3 = Cross(pq, a - p), d4 = Cross(pq, b - p);
+            if (((d1 > 0f && d2 < 0f) || (d1 < 0f && d2 > 0f)) && ((d3 > 0f && d4 < 0f) || (d3 < 0f && d4 > 0f)))
+                return 0f;
+            return MathF.Min(MathF.Min(PointDistance(p, a, b), PointDistance(q, a, b)), MathF.Min(PointDistance(a, p, q), PointDistance(b, p, q)));
+        }
+
+        static float PointDistance(Vector2 x, Vector2 a, Vector2 b)
+        {
+            Vector2 ab = b - a;
+            float len2 = ab.LengthSquared();
+            float u = len2 > 0f ? Math.Clamp(Vector2.Dot(x - a, ab) / len2, 0f, 1f) : 0f;
+            return Vector2.Distance(x, a + u * ab);
         }
 
         bool Ray(Vector2 from, Vector2 to, out CastHit hit)

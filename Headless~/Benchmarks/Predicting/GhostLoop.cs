@@ -51,9 +51,11 @@ namespace Touchdown.Benchmarks
                 {
                     // TOI phase of step n: the sweep gets below T − tolerance → the body stops where the separation is T.
                     casts++;
-                    if (caster.Cast(new SweepQuery(from, to, target - tolerance, false, (float)t0, (float)(t0 + h)), out CastHit deep))
+                    if (caster.Cast(new SweepQuery(from, to, target - tolerance, tolerance, (float)t0, (float)(t0 + h)), out CastHit deep))
                     {
                         Vector2 d = to - from;
+                        if (deep.IsTimeOfImpactStop) // a caster that follows Box2D's solver reports its stop itself
+                            return new Outcome(true, (float)(t0 + deep.Fraction * h), n, from + deep.Fraction * d, deep.SurfaceId, casts);
                         float reached = Math.Clamp(deep.Fraction, 0f, 1f);
                         float earliest = Math.Clamp(entry.Fraction, 0f, reached);
                         float closing = -Vector2.Dot(deep.Normal, d); // separation lost per unit fraction

@@ -17,7 +17,8 @@ namespace Touchdown.Benchmarks
         /// <summary>
         /// The contact the engine registers. With <paramref name="skin"/> S &gt; 0, for the first steps whose sweep comes
         /// within S: continuous — if the sweep gets within T − 0.25·slop (T = max(slop, S − 3·slop), at most S), registered
-        /// in step n at the first point of the sweep at separation T; otherwise (and in discrete mode) — if x_n lies within
+        /// in step n at the first point of the sweep at separation T, or where Box2D's time-of-impact solver stops it
+        /// although it does not (<see cref="TruthTerrain.SolverStop"/>); otherwise (and in discrete mode) — if x_n lies within
         /// S, registered in step n + 1 at x_n, time n·h; else the step passed within S unseen and the search goes on.
         /// With S = 0: the first step whose sweep touches a surface, at the touch (the path's geometric contact).
         /// </summary>
@@ -59,6 +60,11 @@ namespace Touchdown.Benchmarks
                         // TOI phase of step n: stopped at the first pose of the sweep at separation T (reached before T − tolerance).
                         terrain.FirstSweepHit(a, b, target, out double stop, out _);
                         return new TruthHit((n - 1 + stop) * h, x + stop * (nx - x), y + stop * (ny - y), deepId, n);
+                    }
+                    if (continuous && terrain.SolverStop(a, b, target, tolerance, out double axisStop, out int axisId))
+                    {
+                        // TOI phase of step n although the distance stays above T − tolerance: the solver's axes stop it.
+                        return new TruthHit((n - 1 + axisStop) * h, x + axisStop * (nx - x), y + axisStop * (ny - y), axisId, n);
                     }
                     // Collide phase of step n + 1 sees the pose x_n.
                     if (n + 1 <= maxSteps && terrain.WithinReach(b, skin, out int poseId))

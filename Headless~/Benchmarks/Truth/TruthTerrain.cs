@@ -176,6 +176,83 @@ namespace Touchdown.Benchmarks
             return surfaceId != 0;
         }
 
+        /// <summary>
+        /// Box2D's time-of-impact solver (<c>b2TimeOfImpact</c>) for a point swept a → b past each segment, in double: at the
+        /// current time t₁ the distance g and unit direction n from the segment's closest point; the separation along that
+        /// fixed axis, g + (t − t₁)·(d·n), is rooted for the target by bisection and secant steps in turn (the first t within
+        /// the tolerance is taken), the distance measured there again, and so on, at most 20 times. The earliest stop strictly
+        /// inside the step, where the distance is below target + tolerance, is returned.
+        /// </summary>
+        /// <param name="a">Start of the step.</param>
+        /// <param name="b">End of the step.</param>
+        /// <param name="target">Target separation T (world units).</param>
+        /// <param name="tolerance">Tolerance around T (world units).</param>
+        /// <param name="fraction">Fraction of the step at the stop.</param>
+        /// <param name="surfaceId">Surface id stopped on.</param>
+        /// <returns>True when the solver stops inside the step on some segment.</returns>
+        public bool SolverStop(Vector2d a, Vector2d b, double target, double tolerance, out double fraction, out int surfaceId)
+        {
+            double reach = target + tolerance;
+            double lo = Math.Min(a.X, b.X) - reach, hi = Math.Max(a.X, b.X) + reach;
+            fraction = double.PositiveInfinity;
+            surfaceId = 0;
+            for (int k = First(lo); k < m_Segments.Length && m_Segments[k].MinX <= hi; k++)
+            {
+                double t = SegmentStop(a, b, m_Segments[k], target, tolerance);
+                if (t < fraction)
+                {
+                    fraction = t;
+                    surfaceId = m_Segments[k].Id;
+                }
+            }
+            return surfaceId != 0;
+        }
+
+        static double SegmentStop(Vector2d a, Vector2d b, in Segment seg, double target, double tolerance)
+        {
+            double dx = b.X - a.X, dy = b.Y - a.Y;
+            double ex = seg.Bx - seg.Ax, ey = seg.By - seg.Ay;
+            double t1 = 0.0;
+            for (int iteration = 0; iteration < 20; iteration++)
+            {
+                double px = a.X + t1 * dx, py = a.Y + t1 * dy;
+                double u = Math.Clamp(((px - seg.Ax) * ex + (py - seg.Ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+                double qx = px - (seg.Ax + u * ex), qy = py - (seg.Ay + u * ey);
+                double gap = Math.Sqrt(qx * qx + qy * qy);
+                if (gap < target + tolerance)
+                    return gap > 0.0 && t1 > 0.0 && t1 < 1.0 ? t1 : double.PositiveInfinity;
+                double rate = (dx * qx + dy * qy) / gap; // d·n: the separation along the fixed axis n changes linearly
+                double sEnd = gap + (1.0 - t1) * rate;
+                if (sEnd > target - tolerance)
+                    return double.PositiveInfinity; // separated, or within the tolerance only at the end of the step
+                double lo = t1, hi = 1.0, sLo = gap, sHi = sEnd, t = double.NaN;
+                for (int i = 0; i < 50; i++)
+                {
+                    double m = (i & 1) != 0 ? lo + (target - sLo) * (hi - lo) / (sHi - sLo) : 0.5 * (lo + hi);
+                    double s = gap + (m - t1) * rate;
+                    if (Math.Abs(s - target) < tolerance)
+                    {
+                        t = m;
+                        break;
+                    }
+                    if (s > target)
+                    {
+                        lo = m;
+                        sLo = s;
+                    }
+                    else
+                    {
+                        hi = m;
+                        sHi = s;
+                    }
+                }
+                if (!(t > t1))
+                    return double.PositiveInfinity;
+                t1 = t;
+            }
+            return double.PositiveInfinity;
+        }
+
         static double CapsuleEntry(double px, double py, double dx, double dy, in Segment seg, double r)
         {
             double best = double.PositiveInfinity;

@@ -33,6 +33,14 @@ namespace Touchdown
         /// </summary>
         public readonly Vector2 SurfaceVelocity;
 
+        /// <summary>
+        /// True for the answer to a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>) given as the engine's
+        /// own time-of-impact solver stops the body: <see cref="Fraction"/> is where the separation is the target, the
+        /// solver's stop, not where the probe inflated by <see cref="SweepQuery.Inflation"/> touches; the fixed-step model
+        /// takes it as it is. False for every other hit.
+        /// </summary>
+        public readonly bool IsTimeOfImpactStop;
+
         /// <summary>Creates a hit on a static surface.</summary>
         /// <param name="point">Contact point on the surface.</param>
         /// <param name="normal">Unit normal from the surface toward the probe.</param>
@@ -62,6 +70,26 @@ namespace Touchdown
             SurfaceId = surfaceId;
             StartedInside = startedInside;
             SurfaceVelocity = surfaceVelocity;
+            IsTimeOfImpactStop = false;
         }
+
+        CastHit(Vector2 point, Vector2 normal, Vector2 centerOfMass, float fraction, int surfaceId)
+            : this(point, normal, centerOfMass, fraction, surfaceId, false, Vector2.Zero)
+        {
+            IsTimeOfImpactStop = true;
+        }
+
+        /// <summary>
+        /// The answer to a time-of-impact question where the engine's time-of-impact solver stops the body against a static
+        /// surface (see <see cref="IsTimeOfImpactStop"/>).
+        /// </summary>
+        /// <param name="point">The surface's closest point to the probe at the stop.</param>
+        /// <param name="normal">Unit normal from that point toward the probe.</param>
+        /// <param name="centerOfMass">Path point (centre of mass) at the stop.</param>
+        /// <param name="fraction">Fraction of the sweep travelled at the stop, in (0, 1).</param>
+        /// <param name="surfaceId">Caster-chosen id of the surface.</param>
+        /// <returns>The hit, with <see cref="IsTimeOfImpactStop"/> true.</returns>
+        public static CastHit TimeOfImpactStop(Vector2 point, Vector2 normal, Vector2 centerOfMass, float fraction, int surfaceId) =>
+            new CastHit(point, normal, centerOfMass, fraction, surfaceId);
     }
 }

@@ -15,6 +15,8 @@ namespace Touchdown
     /// later than it by no more than 10⁻⁴ (an engine's time-of-impact tolerance; 0 is always allowed): the solver keeps
     /// that much back and skips the part of the path covered before it.</description></item>
     /// </list>
+    /// An exact sweep with a positive <see cref="ImpactTolerance"/> is the continuous-collision question of one physics
+    /// step; see that field.
     /// </summary>
     public readonly struct SweepQuery
     {
@@ -56,6 +58,7 @@ namespace Touchdown
             Conservative = conservative;
             StartTime = 0f;
             EndTime = 0f;
+            ImpactTolerance = 0f;
         }
 
         /// <summary>Creates a sweep that also says when the probe travels it (for casters of moving terrain).</summary>
@@ -73,7 +76,37 @@ namespace Touchdown
             Conservative = conservative;
             StartTime = startTime;
             EndTime = endTime;
+            ImpactTolerance = 0f;
         }
+
+        /// <summary>Creates the continuous-collision question of one physics step (an exact sweep; see <see cref="ImpactTolerance"/>).</summary>
+        /// <param name="start">Probe centre at the start of the step (world units).</param>
+        /// <param name="end">Probe centre at the end of the step (world units).</param>
+        /// <param name="inflation">The target separation less <paramref name="impactTolerance"/> (world units, ≥ 0).</param>
+        /// <param name="impactTolerance">The time-of-impact solver's tolerance (world units, &gt; 0).</param>
+        /// <param name="startTime">Seconds from the prediction start at <paramref name="start"/>.</param>
+        /// <param name="endTime">Seconds from the prediction start at <paramref name="end"/>.</param>
+        public SweepQuery(Vector2 start, Vector2 end, float inflation, float impactTolerance, float startTime, float endTime)
+        {
+            Start = start;
+            End = end;
+            Inflation = inflation;
+            Conservative = false;
+            StartTime = startTime;
+            EndTime = endTime;
+            ImpactTolerance = impactTolerance;
+        }
+
+        /// <summary>
+        /// 0 for an ordinary sweep. Positive (world units) when the solver asks the continuous-collision question of one
+        /// physics step: where does the engine's time-of-impact solver stop this sweep, whose target separation is
+        /// <see cref="Inflation"/> + this tolerance? Every caster may answer it as the exact sweep it also is, with the probe
+        /// inflated by <see cref="Inflation"/>; the solver then backs off to the target. A caster over static geometry that
+        /// can follow Box2D's solver piece by piece (<see cref="ReferenceCaster"/>) also answers where that sweep misses: a
+        /// probe passing a vertex can be stopped although its gap never gets below <see cref="Inflation"/>, and the hit is
+        /// then reported at the stop itself (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// </summary>
+        public readonly float ImpactTolerance;
 
         /// <summary>End − Start.</summary>
         public Vector2 Translation => End - Start;

@@ -109,7 +109,9 @@ namespace Touchdown
         /// segment. d is taken in the surface's
         /// own frame: the segment less the surface's motion over the step (<see cref="CastHit.SurfaceVelocity"/>, zero for
         /// static surfaces). The contact point slides back with the body along the surface and moves back with the surface. A start already within
-        /// T − tolerance (a hit inside at fraction 0) is no TOI event of this step.
+        /// T − tolerance (a hit inside at fraction 0) is no TOI event of this step. The cast is the step's time-of-impact
+        /// question (<see cref="SweepQuery.ImpactTolerance"/>): a caster that follows the engine's solver where the plain sweep
+        /// misses reports the solver's stop itself (<see cref="CastHit.IsTimeOfImpactStop"/>), taken without the back-off.
         /// </summary>
         static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime,
             out bool startedInside)
@@ -121,7 +123,7 @@ namespace Touchdown
             float target = ToiSeparation(block.Skin);
             float tolerance = Math.Min(k_ToiTolerance, target);
             block.Casts++;
-            bool reaches = caster.Cast(new SweepQuery(a, b, target - tolerance, false, (float)ta, (float)(ta + block.Step)), out CastHit impact);
+            bool reaches = caster.Cast(new SweepQuery(a, b, target - tolerance, tolerance, (float)ta, (float)(ta + block.Step)), out CastHit impact);
             // Only a hit at the sweep's start is a start within T − tolerance. A caster that steps its surfaces through the
             // sweep (a rotating mover's frozen-angle pieces, MovingTerrainCaster) can flag a hit inside at a later fraction:
             // the surface reached the probe during the step, a TOI event at that fraction like any other hit.
@@ -136,7 +138,7 @@ namespace Touchdown
             float reached = impact.Fraction >= 0f ? Math.Min(impact.Fraction, 1f) : 0f;
             float span = block.Skin - target + tolerance; // 0 without a skin: then T = tolerance = 0 and the cast's hit stands
             float fraction = reached;
-            if (span > 0f)
+            if (span > 0f && !impact.IsTimeOfImpactStop) // a caster that followed the engine's solver reports its stop as it is
             {
                 float normalLength = impact.Normal.Length();
                 float closing = normalLength > 0f ? -Vector2.Dot(approach, impact.Normal) / normalLength : 0f;

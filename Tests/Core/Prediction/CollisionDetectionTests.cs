@@ -89,19 +89,25 @@ namespace Touchdown.Tests
             world.AddBox(new Vector2(3f, 3f), new Vector2(2f, 0.2f), 10f);
             var caster = new ReferenceCaster(world, ProbeShape.Circle(0.3f));
             PredictionSettings settings = Settings(mode);
-            LandingSolver.Predict(new LaunchState(new Vector2(0f, 5f), new Vector2(1f, 2f), new Vector2(0f, -9.81f)), settings, ref caster);
+            Predictions(settings, ref caster); // every path the launches take runs once (and is compiled) before measuring
 
             long before = GC.GetAllocatedBytesForCurrentThread();
+            int landed = Predictions(settings, ref caster);
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+
+            Assert.That(landed, Is.EqualTo(500));
+            Assert.That(allocated, Is.EqualTo(0L));
+        }
+
+        static int Predictions(in PredictionSettings settings, ref ReferenceCaster caster)
+        {
             int landed = 0;
             for (int i = 0; i < 500; i++)
             {
                 var launch = new LaunchState(new Vector2(-5f + 0.02f * i, 5f), new Vector2(3f - 0.012f * i, 4f), new Vector2(0f, -9.81f));
                 landed += LandingSolver.Predict(launch, settings, ref caster).HasLanded ? 1 : 0;
             }
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
-
-            Assert.That(landed, Is.EqualTo(500));
-            Assert.That(allocated, Is.EqualTo(0L));
+            return landed;
         }
     }
 }

@@ -6,7 +6,8 @@ namespace Touchdown.Tests
     /// <summary>
     /// The plain per-step loop the block search must equal: integrate one step, cast that step's segment with the skin,
     /// and on a hit apply Box2D's registration rule step by step (how-it-works.md): continuous collision registers the
-    /// step whose sweep gets below T − tolerance from a surface (T = max(slop, skin − 3·slop), tolerance slop/4, both capped by
+    /// step whose sweep gets below T − tolerance from a surface, or that a caster following Box2D's time-of-impact solver
+    /// stops (the time-of-impact question, <see cref="SweepQuery.ImpactTolerance"/>) (T = max(slop, skin − 3·slop), tolerance slop/4, both capped by
     /// the skin), otherwise the next step when the step ends within the skin; discrete collision only the latter.
     /// </summary>
     public static class PerStepLoop
@@ -41,9 +42,11 @@ namespace Touchdown.Tests
                     return step;
                 casts++;
                 if (settings.CollisionDetection == CollisionDetection.Continuous
-                    && caster.Cast(new SweepQuery(from, to, target - tolerance, false), out hit))
+                    && caster.Cast(new SweepQuery(from, to, target - tolerance, tolerance, 0f, 0f), out hit))
                 {
-                    caster.Cast(new SweepQuery(from, to, target, false), out hit); // where the TOI phase stops the body
+                    // Where the TOI phase stops the body: the caster's own stop, or the sweep's contact at T.
+                    if (!hit.IsTimeOfImpactStop)
+                        caster.Cast(new SweepQuery(from, to, target, false), out hit);
                     return step;
                 }
                 if (step == settings.EffectiveSteps)

@@ -13,7 +13,7 @@ namespace Touchdown
     {
         // Primitives whose bounding circle is below this fraction of the probe's reach get the circle test of MayReach
         // before the narrow phase (dense terrain: centimetre segments under a metre-sized probe); larger ones gain nothing.
-        const float k_SmallPrimitive = 0.5f;
+        internal const float k_SmallPrimitive = 0.5f;
 
         // Below this fraction of the reach, a conservative sweep takes the bounding disc's entry as the primitive's contact.
         const float k_TinyPrimitive = 0.05f;
@@ -228,7 +228,7 @@ namespace Touchdown
             }
 
             if (bestPrimitive < 0)
-                return false;
+                return !conservative && query.ImpactTolerance > 0f && ReferenceImpact.Cast(world, probe, query, out hit);
 
             Vector2 centroid = start + bestT * d;
             if (bestFromBound)
@@ -249,7 +249,7 @@ namespace Touchdown
         /// probe really meets them, so the first narrow phases find the contact and the rest are pruned.
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static bool ChildEntry(ref BvhNode node, ref BvhCapsule capsule, Vector2 start, Vector2 reach, Vector2 inv, Span<Vector2> core, int coreCount,
+        internal static bool ChildEntry(ref BvhNode node, ref BvhCapsule capsule, Vector2 start, Vector2 reach, Vector2 inv, Span<Vector2> core, int coreCount,
             Vector2 acrossCore, float probeRadius, Vector2 d, float bestT, float reachMax, out float entry)
         {
             if (!SlabEntry(node.Min - reach, node.Max + reach, start, inv, bestT, out entry))
@@ -283,7 +283,7 @@ namespace Touchdown
         /// so no contact with the artificial ends can occur and nothing reachable is removed (conservative sweeps stay supersets).
         /// </summary>
         /// <returns>False when the segment misses the box.</returns>
-        static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
+        internal static bool ClipSegment(Vector2 a, Vector2 b, Vector2 start, Vector2 d, Vector2 reach, Span<Vector2> target)
         {
             double margin = 0.01 + 0.01 * Math.Max(reach.X, reach.Y);
             double minX = Math.Min(0.0, d.X) - reach.X - margin, maxX = Math.Max(0.0, d.X) + reach.X + margin;
@@ -323,7 +323,7 @@ namespace Touchdown
         static bool IsWithin(Vector2 v) => Math.Abs(v.X) <= ReferenceWorld.MaxCoordinate && Math.Abs(v.Y) <= ReferenceWorld.MaxCoordinate;
 
         // A unit normal of v for the slab bounds ((1, 0) for a zero vector: any direction keeps them valid).
-        static Vector2 UnitNormal(Vector2 v)
+        internal static Vector2 UnitNormal(Vector2 v)
         {
             float length = v.Length();
             return length > 0f ? new Vector2(-v.Y, v.X) / length : new Vector2(1f, 0f);
@@ -332,7 +332,7 @@ namespace Touchdown
         static bool IsFinite(Vector2 v) => v.X - v.X == 0f && v.Y - v.Y == 0f;
 
         // 1/component, or 0 for a component too small to divide by (the segment then keeps that coordinate).
-        static float Inverse(float component) => Math.Abs(component) < 1e-20f ? 0f : 1f / component;
+        internal static float Inverse(float component) => Math.Abs(component) < 1e-20f ? 0f : 1f / component;
 
         /// <summary>
         /// Slab test of the segment start + t·d, t in [0, maxT], against the box, with inv = 1/d per component computed once per
@@ -340,7 +340,7 @@ namespace Touchdown
         /// coordinate): true when they meet, with the entry t.
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
+        internal static bool SlabEntry(Vector2 min, Vector2 max, Vector2 start, Vector2 inv, float maxT, out float entry)
         {
             float t0 = 0f, t1 = maxT;
             entry = 0f;

@@ -1,0 +1,152 @@
+using System;
+using System.Numerics;
+
+namespace Touchdown
+{
+    /// <summary>
+    /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>) to a <see cref="ReferenceWorld"/>
+    /// whose exact sweep missed: Box2D's time-of-impact solver (<see cref="EngineTimeOfImpact"/>) run for every primitive the
+    /// probe comes within the target plus the tolerance of, with the gap measured as the exact sweep measures contact (the
+    /// distance from the probe centre to the primitive's core grown by the probe's core, less both radii). The earliest
+    /// stop strictly inside the sweep (on the front of a one-sided chain) is the answer. No allocation: everything lives on the stack.
+    /// </summary>
+    internal static class ReferenceImpact
+    {
+        /// <summary>
+        /// Answers the time-of-impact question <paramref name="query"/> where its exact sweep found nothing: the earliest
+        /// stop, reported as it is (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// </summary>
+        internal static bool Cast(ReferenceWorld world, in ProbeCore probe, in SweepQuery query, out CastHit hit)
+        {
+            hit = default;
+            float tolerance = query.ImpactTolerance;
+            float target = Math.Max(query.Inflation, 0f) + tolerance;
+            PrimitiveStore store = world.Store;
+            PrimitiveBvh index = world.Index;
+            Vector2 start = query.Start, end = query.End, d = end - start;
+            if (!(tolerance > 0f) || store.Count == 0 || !(d.LengthSquared() > 0f))
+                return false;
+
+            // Every pose the solver measures lies on the sweep, and it stops only where the gap is below T + tolerance: the walk
+            // and the culling are an exact sweep's with that inflation, whose bounds are never later than the first touch.
+            float reachGap = target + tolerance;
+            float radius = probe.Radius + reachGap;
+            Vector2 reach = probe.HalfExtent + new Vector2(reachGap, reachGap);
+            float reachMax = Math.Max(reach.X, reach.Y);
+            var inv = new Vector2(ReferenceQuery.Inverse(d.X), ReferenceQuery.Inverse(d.Y));
+            Span<Vector2> core = stackalloc Vector2[ConvexSweep.k_MaxProbeVertices];
+            Span<Vector2> piece = stackalloc Vector2[ConvexSweep.k_MaxTargetVertices];
+            Span<Vector2> moved = stackalloc Vector2[ConvexSweep.k_MaxTargetVertices];
+            Span<Vector2> sum = stackalloc Vector2[ConvexSweep.k_MaxDifferenceVertices];
+            Span<int> stack = stackalloc int[PrimitiveBvh.k_StackSize];
+            int coreCount = probe.CopyTo(core);
+            Vector2 acrossCore = probe.Across;
+
+            float bestT = float.PositiveInfinity;
+            int bestPrimitive = -1, bestCount = 0;
+            Vector2 bestNormal = default, bestPose = default;
+            Span<Vector2> bestPiece = stackalloc Vector2[ConvexSweep.k_MaxTargetVertices];
+            int top = 0;
+            BvhNode[] nodes = index.Node;
+            BvhCapsule[] capsules = index.Capsule;
+            if (ReferenceQuery.SlabEntry(nodes[0].Min - reach, nodes[0].Max + reach, start, inv, 1f, out _))
+                stack[top++] = 0;
+            while (top > 0)
+            {
+                ref BvhNode node = ref nodes[stack[--top]];
+                if (node.Count == 0)
+                {
+                    for (int child = node.First; child <= node.First + 1; child++)
+                    {
+                        if (ReferenceQuery.ChildEntry(ref nodes[child], ref capsules[child], start, reach, inv, core, coreCount, acrossCore, radius, d, 1f,
+                                reachMax, out _))
+                        {
+                            stack[top++] = child;
+                        }
+                    }
+                    continue;
+                }
+
+                for (int k = node.First; k < node.First + node.Count; k++)
+                {
+                    int p = index.Order[k];
+                    if (!ReferenceQuery.SlabEntry(store.Min[p] - reach, store.Max[p] + reach, start, inv, 1f, out _) ||
+                        !MayComeWithin(store, p, start, d, core, coreCount, acrossCore, radius, reachMax))
+                    {
+                        continue;
+                    }
+
+                    int n = store.VertexCount[p];
+                    int first = store.First[p];
+                    if (n == 2)
+                    {
+                        if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, reach, piece))
+                            continue;
+                    }
+                    else
+                    {
+                        for (int i = 0; i < n; i++)
+                            piece[i] = store.Points[first + i] - start;
+                    }
+
+                    float radii = store.Radius[p] + probe.Radius;
+                    var solver = new EngineTimeOfImpact(Vector2.Zero, d, target, tolerance);
+                    while (solver.Next(out Vector2 pose))
+                    {
+                        // The piece relative to the probe centre at the pose, grown by the probe's core: its distance from the
+                        // origin less both radii is the gap.
+                        for (int i = 0; i < n; i++)
+                            moved[i] = piece[i] - pose;
+                        int count = ConvexSweep.MinkowskiSum(moved, n, core, coreCount, sum);
+                        float distance = ConvexDistance.FromOrigin(sum, count, ConvexDistance.IsProper(sum, count), d, out Vector2 normal);
+                        solver.Measure(distance - radii, normal);
+                    }
+
+                    if (!solver.Stopped || !(solver.Fraction < bestT))
+                        continue;
+                    if (store.OneSided[p] && !(Vector2.Dot(solver.Normal, new Vector2(piece[0].Y - piece[1].Y, piece[1].X - piece[0].X)) > 0f))
+                        continue; // a one-sided chain is touched only from its front
+                    bestT = solver.Fraction;
+                    bestPrimitive = p;
+                    bestNormal = solver.Normal;
+                    bestPose = solver.Pose;
+                    bestCount = n;
+                    piece.Slice(0, n).CopyTo(bestPiece);
+                }
+            }
+
+            if (bestPrimitive < 0)
+                return false;
+
+            // The contact point of the stop, found once: the piece's supporting feature toward the probe there.
+            for (int i = 0; i < bestCount; i++)
+                moved[i] = bestPiece[i] - bestPose;
+            Vector2 point = bestPose + ContactFeatures.Point(moved, bestCount, store.Radius[bestPrimitive], core, coreCount, Vector2.Zero, bestNormal);
+            hit = CastHit.TimeOfImpactStop(start + point, bestNormal, start + bestPose, bestT, store.SurfaceId[bestPrimitive]);
+            return true;
+        }
+
+        /// <summary>
+        /// False when the probe core, grown by <paramref name="radius"/>, cannot reach primitive <paramref name="p"/> along the
+        /// sweep: the bounds an exact sweep culls with (a segment's own bound under a capsule core, the bounding disc of a
+        /// primitive small beside the probe, the capsule around a segment for a round probe).
+        /// </summary>
+        static bool MayComeWithin(PrimitiveStore store, int p, Vector2 start, Vector2 d, Span<Vector2> core, int coreCount, Vector2 acrossCore,
+            float radius, float reachMax)
+        {
+            int n = store.VertexCount[p];
+            int first = store.First[p];
+            float bound = store.BoundRadius[p];
+            if (n == 2 && coreCount == 2)
+            {
+                Vector2 a = store.Points[first], b = store.Points[first + 1];
+                return CapsuleBound.ParallelogramEntry(a - start, b - start, ReferenceQuery.UnitNormal(b - a), store.Radius[p] + radius, core, acrossCore, d, 1f,
+                    out _);
+            }
+            if (n == 2 && coreCount == 1)
+                return CapsuleBound.Entry(store.Points[first] - start, store.Points[first + 1] - start, store.Radius[p] + radius, d, 1f, out _);
+            return !(coreCount <= 2 && bound < ReferenceQuery.k_SmallPrimitive * reachMax) ||
+                CapsuleBound.DiscEntry(store.BoundCenter[p] - start, bound + radius, core, coreCount, d, 1f, out _);
+        }
+    }
+}
