@@ -116,6 +116,8 @@ namespace Touchdown.Benchmarks
             Vector2 start = query.Start, end = query.End, d = end - start;
             Vector2 extent = m_HalfExtent + new Vector2(target + tolerance);
             int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, end) - extent, Vector2.Max(start, end) + extent, m_Found), m_Found.Length);
+            // b2Distance works in world coordinates in float: a few roundings of them (see EngineTimeOfImpact's margin).
+            float margin = 4f * 5.96e-8f * (1f + MathF.Abs(start.X) + MathF.Abs(start.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + target);
             float bestT = float.PositiveInfinity;
             int best = -1;
             Vector2 bestNormal = default, bestPoint = default;
@@ -125,7 +127,7 @@ namespace Touchdown.Benchmarks
                 int index = m_Level.IndexOf(m_Found[i]);
                 if (index < 0 || !(PathDistance(m_Level.Core(index), start, end) - m_BoundingRadius < target + tolerance))
                     continue; // the probe never comes within T + tolerance of this fixture, so the solver cannot stop on it
-                var solver = new EngineTimeOfImpact(start, end, target, tolerance);
+                var solver = new EngineTimeOfImpact(start, end, target, tolerance, margin);
                 Vector2 point = default;
                 while (solver.Next(out Vector2 pose))
                 {

@@ -38,6 +38,7 @@ namespace Touchdown
         readonly Vector2 m_End;
         readonly float m_Target;
         readonly float m_Tolerance;
+        readonly float m_Margin;
         float m_T1;
         int m_Iteration;
         bool m_Done;
@@ -52,12 +53,19 @@ namespace Touchdown
         /// <param name="end">Probe centre at fraction 1 (world units).</param>
         /// <param name="target">Target gap T (world units, greater than <paramref name="tolerance"/>).</param>
         /// <param name="tolerance">The solver's tolerance around T (world units, &gt; 0).</param>
-        internal EngineTimeOfImpact(Vector2 start, Vector2 end, float target, float tolerance)
+        /// <param name="margin">
+        /// How far (world units, ≥ 0) the axis separation at the end of the sweep must lie below T − tolerance for the solver
+        /// to go on rooting: the float noise of the caller's gaps. Box2D itself decides such a tie by its own rounding; a
+        /// caller whose plain sweep found the gap above T − tolerance keeps that verdict where only rounding could overturn
+        /// it (a face approached head-on, whose axis separation is the gap itself).
+        /// </param>
+        internal EngineTimeOfImpact(Vector2 start, Vector2 end, float target, float tolerance, float margin = 0f)
         {
             m_Start = start;
             m_End = end;
             m_Target = target;
             m_Tolerance = tolerance;
+            m_Margin = margin;
             m_T1 = 0f;
             m_Iteration = 0;
             m_Done = false;
@@ -117,7 +125,7 @@ namespace Touchdown
             float rate = Vector2.Dot(m_End - m_Start, normal);
             float s2 = gap + (1f - t1) * rate;
             // Separated at the end along this axis, or within the tolerance of T only there: no event this step.
-            if (!(s2 <= m_Target - m_Tolerance) || !Root(t1, gap, rate, out float t) || !(t > t1) || ++m_Iteration == k_MaxIterations)
+            if (!(s2 <= m_Target - m_Tolerance - m_Margin) || !Root(t1, gap, rate, out float t) || !(t > t1) || ++m_Iteration == k_MaxIterations)
             {
                 m_Done = true;
                 return;

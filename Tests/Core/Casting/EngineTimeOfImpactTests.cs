@@ -20,9 +20,9 @@ namespace Touchdown.Tests
         static readonly Vector2 s_Start = new Vector2(-0.5f, k_Target + 3f * k_Tolerance);
         static readonly Vector2 s_End = new Vector2(0.5f, k_Target - 2f * k_Tolerance);
 
-        static EngineTimeOfImpact Run(Vector2 start, Vector2 end, Vector2 segmentEnd)
+        static EngineTimeOfImpact Run(Vector2 start, Vector2 end, Vector2 segmentEnd, float margin = 0f)
         {
-            var solver = new EngineTimeOfImpact(start, end, k_Target, k_Tolerance);
+            var solver = new EngineTimeOfImpact(start, end, k_Target, k_Tolerance, margin);
             int measured = 0;
             while (solver.Next(out Vector2 pose))
             {
@@ -66,6 +66,17 @@ namespace Touchdown.Tests
             Assert.That(solver.Stopped, Is.True);
             Assert.That(solver.Fraction, Is.EqualTo(0.5f));
             Assert.That(solver.Pose.X, Is.EqualTo(0f).Within(1e-6f));
+        }
+
+        [Test]
+        public void OverALongFace_EndingJustBelowTheTolerance_StopsUnlessWithinTheMargin()
+        {
+            // y(1) = T − tol − 2 µm over a face: below T − tolerance, so the solver stops; with a margin of 5 µm (a caller's
+            // float noise) the end lies within it and the caller's plain verdict (no contact in this step) stands.
+            var end = new Vector2(0.5f, k_Target - k_Tolerance - 2e-6f);
+
+            Assert.That(Run(s_Start, end, new Vector2(1f, 0f)).Stopped, Is.True);
+            Assert.That(Run(s_Start, end, new Vector2(1f, 0f), margin: 5e-6f).Stopped, Is.False);
         }
 
         [Test]
@@ -134,6 +145,27 @@ namespace Touchdown.Tests
 
             Assert.That(fromFront && hit.IsTimeOfImpactStop, Is.True);
             Assert.That(fromBehind, Is.False);
+        }
+
+        [Test]
+        public void ReferenceCaster_TiltedFaceApproachedHeadOn_EndingInTheToleranceBand_ReportsNoStop()
+        {
+            // A point closing on the middle of a long edge tilted by 20°, from 0.23 away to T − ½·tol: against a face the
+            // solver's axis separation is the distance itself, which never gets below T − tolerance, so Box2D does not stop
+            // it (the collide phase of the next step registers it). The start's closest point on the edge lies outside the
+            // box an exact sweep clips segments to; a clip that near would stand as a vertex and tilt the first axis.
+            var along = new Vector2(MathF.Cos(0.349f), MathF.Sin(0.349f));
+            var up = new Vector2(-along.Y, along.X);
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { -10f * along, 10f * along });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+            Vector2 start = 0.23f * up + 0.05f * along, end = (k_Target - 0.5f * k_Tolerance) * up + 0.02f * along;
+
+            bool plain = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, false), out _);
+            bool asked = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+
+            Assert.That(plain, Is.False);
+            Assert.That(asked, Is.False, $"reported a stop at {hit.Fraction}");
         }
     }
 }

@@ -12,6 +12,9 @@ namespace Touchdown
     /// </summary>
     internal static class ReferenceImpact
     {
+        // The float unit roundoff, 2⁻²⁴.
+        const float k_Epsilon = 5.96e-8f;
+
         /// <summary>
         /// Answers the time-of-impact question <paramref name="query"/> where its exact sweep found nothing: the earliest
         /// stop, reported as it is (<see cref="CastHit.TimeOfImpactStop"/>).
@@ -33,6 +36,7 @@ namespace Touchdown
             float radius = probe.Radius + reachGap;
             Vector2 reach = probe.HalfExtent + new Vector2(reachGap, reachGap);
             float reachMax = Math.Max(reach.X, reach.Y);
+            float length = d.Length(), extent = probe.HalfExtent.Length();
             var inv = new Vector2(ReferenceQuery.Inverse(d.X), ReferenceQuery.Inverse(d.Y));
             Span<Vector2> core = stackalloc Vector2[ConvexSweep.k_MaxProbeVertices];
             Span<Vector2> piece = stackalloc Vector2[ConvexSweep.k_MaxTargetVertices];
@@ -42,6 +46,8 @@ namespace Touchdown
             int coreCount = probe.CopyTo(core);
             Vector2 acrossCore = probe.Across;
 
+            // The gaps are measured relative to the sweep's start from world coordinates in float: a few roundings of them.
+            float margin = 4f * k_Epsilon * (1f + Math.Abs(start.X) + Math.Abs(start.Y) + Math.Abs(d.X) + Math.Abs(d.Y) + target);
             float bestT = float.PositiveInfinity;
             int bestPrimitive = -1, bestCount = 0;
             Vector2 bestNormal = default, bestPose = default;
@@ -80,7 +86,12 @@ namespace Touchdown
                     int first = store.First[p];
                     if (n == 2)
                     {
-                        if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, reach, piece))
+                        // Clipped (for precision, as an exact sweep clips) to a box holding the segment's closest point to every
+                        // pose of the sweep: the probe comes within T + tolerance of the segment somewhere on the sweep, so no pose
+                        // is farther from it than the sweep's length plus that, the probe's extent and the segment's radius. An
+                        // end cut any nearer would stand as a vertex and bend the solver's first axis.
+                        Vector2 clipReach = reach + new Vector2(length + store.Radius[p] + extent);
+                        if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, clipReach, piece))
                             continue;
                     }
                     else
@@ -90,7 +101,7 @@ namespace Touchdown
                     }
 
                     float radii = store.Radius[p] + probe.Radius;
-                    var solver = new EngineTimeOfImpact(Vector2.Zero, d, target, tolerance);
+                    var solver = new EngineTimeOfImpact(Vector2.Zero, d, target, tolerance, margin);
                     while (solver.Next(out Vector2 pose))
                     {
                         // The piece relative to the probe centre at the pose, grown by the probe's core: its distance from the
