@@ -13,13 +13,17 @@ namespace Touchdown.Benchmarks
     /// runs Box2D's broad and narrow phase, as <c>Physics2D.CircleCast</c> does in Unity); (c) the paper's method at
     /// Δt = 0.02 s with Box2D ray casts (a point probe). Each flight is timed <see cref="Repeats"/> times per method, the three
     /// interleaved flight by flight so load on the machine hits them alike, and its fastest run is kept. The last line is the
-    /// one-line summary. <c>TD_GHOST_DEBUG=1</c> also prints every flight whose step differs from the ghost's or between the
+    /// one-line summary. <c>TD_GHOST_SEED=&lt;number&gt;</c> draws other flights (the documented run uses the default seed);
+    /// <c>TD_GHOST_DEBUG=1</c> also prints every flight whose step differs from the ghost's or between the
     /// two casters.
     /// </summary>
     public static class GhostReport
     {
         /// <summary>Flights measured.</summary>
         public const int Flights = 1000;
+
+        /// <summary>The seed of the documented run's flights.</summary>
+        const ulong k_FlightSeed = 0x6405UL;
 
         /// <summary>Timed runs per flight and method (the fastest is kept).</summary>
         public const int Repeats = 5;
@@ -134,6 +138,11 @@ namespace Touchdown.Benchmarks
             }
 
             writer.WriteLine("### Ghost simulation against Touchdown on Box2D 2.4.1");
+            if (!string.IsNullOrEmpty(Environment.GetEnvironmentVariable("TD_GHOST_SEED")))
+            {
+                writer.WriteLine();
+                writer.WriteLine("Flights drawn with TD_GHOST_SEED=" + Environment.GetEnvironmentVariable("TD_GHOST_SEED") + " (not the documented run's).");
+            }
             writer.WriteLine();
             writer.WriteLine($"Level: {level.FixtureCount} static fixtures ({Box2DLevel.GroundEdges} ground edges, {Box2DLevel.Platforms} rotated platforms, "
                 + $"{Box2DLevel.Rocks} rocks) over 300 m; {Flights} circle bodies (radius 0.15–0.5 m), 50 Hz, continuous collision; "
@@ -172,7 +181,9 @@ namespace Touchdown.Benchmarks
 
         static GhostFlight[] MakeFlights(Box2DLevel level)
         {
-            var rng = new SplitMix(0x6405UL);
+            string seedText = Environment.GetEnvironmentVariable("TD_GHOST_SEED");
+            ulong seed = string.IsNullOrEmpty(seedText) ? k_FlightSeed : ulong.Parse(seedText, System.Globalization.CultureInfo.InvariantCulture);
+            var rng = new SplitMix(seed);
             var flights = new GhostFlight[Flights];
             var found = new IntPtr[8];
             for (int i = 0; i < Flights;)
