@@ -97,33 +97,39 @@ namespace Touchdown.Benchmarks
                 return Ray(start, query.End, out hit);
 
             if (!m_Level.World.Sweep(m_Probe, start, query.End, inflation, query.Conservative, out Native.SweepHit h))
-                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, out hit);
+                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, 1f, -1, out hit);
             hit = new CastHit(new Vector2(h.Px, h.Py), new Vector2(h.Nx, h.Ny), start + h.Fraction * d, h.Fraction, (int)h.UserId, h.StartedInside != 0);
+            // A time-of-impact question: Box2D stops at the earliest stop of all contacts, which can be a pass by a vertex of
+            // another fixture before this contact.
+            if (!query.Conservative && h.StartedInside == 0 && query.ImpactTolerance > 0f && Impact(query, h.Fraction, (int)h.UserId - 1, out CastHit stop))
+                hit = stop;
             return true;
         }
 
         /// <summary>
-        /// The rest of a time-of-impact question whose sweep missed (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's
-        /// time-of-impact solver as the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture the broad phase
-        /// finds within the target plus the tolerance of the sweep, each gap a <c>b2Distance</c> between the fixture's core and
-        /// the probe. The earliest stop is reported as it is (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's time-of-impact solver as
+        /// the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture the broad phase finds within the target
+        /// plus the tolerance of the sweep up to <paramref name="maxT"/> (the sweep's contact, or 1 where it missed), each gap a
+        /// <c>b2Distance</c> between the fixture's core and the probe. The earliest stop is reported as it is
+        /// (<see cref="CastHit.TimeOfImpactStop"/>) unless it is on fixture <paramref name="plain"/>, the sweep's contact,
+        /// which then stands.
         /// </summary>
-        bool Impact(in SweepQuery query, out CastHit hit)
+        bool Impact(in SweepQuery query, float maxT, int plain, out CastHit hit)
         {
             hit = default;
             float tolerance = query.ImpactTolerance;
             float target = MathF.Max(query.Inflation, 0f) + tolerance;
-            Vector2 start = query.Start, end = query.End, d = end - start;
+            Vector2 start = query.Start, end = query.End, d = end - start, reached = start + maxT * d;
             Vector2 extent = m_HalfExtent + new Vector2(target + tolerance);
-            int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, end) - extent, Vector2.Max(start, end) + extent, m_Found), m_Found.Length);
-            float bestT = float.PositiveInfinity;
+            int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, reached) - extent, Vector2.Max(start, reached) + extent, m_Found), m_Found.Length);
+            float bestT = maxT;
             int best = -1;
             Vector2 bestNormal = default, bestPoint = default;
             Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
             for (int i = 0; i < found; i++)
             {
                 int index = m_Level.IndexOf(m_Found[i]);
-                if (index < 0 || !(PathDistance(m_Level.Core(index), start, end) - m_BoundingRadius < target + tolerance))
+                if (index < 0 || !(PathDistance(m_Level.Core(index), start, reached) - m_BoundingRadius < target + tolerance))
                     continue; // the probe never comes within T + tolerance of this fixture, so the solver cannot stop on it
                 var solver = new EngineTimeOfImpact(start, end, target, tolerance);
                 Vector2 point = default;
@@ -146,7 +152,7 @@ namespace Touchdown.Benchmarks
                 }
             }
 
-            if (best < 0)
+            if (best < 0 || best == plain)
                 return false;
             hit = CastHit.TimeOfImpactStop(bestPoint, bestNormal, start + bestT * d, bestT, best + 1);
             return true;

@@ -18,7 +18,7 @@ namespace Touchdown.Benchmarks
         /// The contact the engine registers. With <paramref name="skin"/> S &gt; 0, for the first steps whose sweep comes
         /// within S: continuous — if the sweep gets within T − 0.25·slop (T = max(slop, S − 3·slop), at most S), registered
         /// in step n at the first point of the sweep at separation T, or where Box2D's time-of-impact solver stops it
-        /// although it does not (<see cref="TruthTerrain.SolverStop"/>); otherwise (and in discrete mode) — if x_n lies within
+        /// although it does not, or stops it on another segment first (<see cref="TruthTerrain.SolverStop(Vector2d, Vector2d, double, double, out double, out int)"/>); otherwise (and in discrete mode) — if x_n lies within
         /// S, registered in step n + 1 at x_n, time n·h; else the step passed within S unseen and the search goes on.
         /// With S = 0: the first step whose sweep touches a surface, at the touch (the path's geometric contact).
         /// </summary>
@@ -55,8 +55,15 @@ namespace Touchdown.Benchmarks
                 {
                     if (skin <= 0.0)
                         return new TruthHit((n - 1 + s) * h, x + s * (nx - x), y + s * (ny - y), id, n);
-                    if (continuous && terrain.FirstSweepHit(a, b, target - tolerance, out _, out int deepId))
+                    if (continuous && terrain.FirstSweepHit(a, b, target - tolerance, out double deep, out int deepId, out int deepSegment))
                     {
+                        // The TOI phase takes the earliest stop of all contacts: the solver's axes can stop the body at another
+                        // segment's vertex before this one is reached.
+                        if (terrain.SolverStop(a, b, target, tolerance, out double passStop, out int passId, out int passSegment)
+                            && passSegment != deepSegment && passStop < deep)
+                        {
+                            return new TruthHit((n - 1 + passStop) * h, x + passStop * (nx - x), y + passStop * (ny - y), passId, n);
+                        }
                         // TOI phase of step n: stopped at the first pose of the sweep at separation T (reached before T − tolerance).
                         terrain.FirstSweepHit(a, b, target, out double stop, out _);
                         return new TruthHit((n - 1 + stop) * h, x + stop * (nx - x), y + stop * (ny - y), deepId, n);

@@ -121,12 +121,24 @@ namespace Touchdown.Benchmarks
         /// <param name="fraction">Fraction of the step at contact.</param>
         /// <param name="surfaceId">Surface id hit.</param>
         /// <returns>True when something is reached during the step.</returns>
-        public bool FirstSweepHit(Vector2d a, Vector2d b, double radius, out double fraction, out int surfaceId)
+        public bool FirstSweepHit(Vector2d a, Vector2d b, double radius, out double fraction, out int surfaceId) =>
+            FirstSweepHit(a, b, radius, out fraction, out surfaceId, out _);
+
+        /// <summary><see cref="FirstSweepHit(Vector2d, Vector2d, double, out double, out int)"/> that also names the segment (an index, −1 for none).</summary>
+        /// <param name="a">Step start.</param>
+        /// <param name="b">Step end.</param>
+        /// <param name="radius">Skin radius (world units, ≥ 0).</param>
+        /// <param name="fraction">Fraction of the step at contact.</param>
+        /// <param name="surfaceId">Surface id hit.</param>
+        /// <param name="segment">Index of the segment hit.</param>
+        /// <returns>True when something is reached during the step.</returns>
+        public bool FirstSweepHit(Vector2d a, Vector2d b, double radius, out double fraction, out int surfaceId, out int segment)
         {
             double dx = b.X - a.X, dy = b.Y - a.Y;
             double lo = Math.Min(a.X, b.X) - radius, hi = Math.Max(a.X, b.X) + radius;
             fraction = double.PositiveInfinity;
             surfaceId = 0;
+            segment = -1;
             for (int k = First(lo); k < m_Segments.Length && m_Segments[k].MinX <= hi; k++)
             {
                 double s = CapsuleEntry(a.X, a.Y, dx, dy, m_Segments[k], radius);
@@ -134,6 +146,7 @@ namespace Touchdown.Benchmarks
                 {
                     fraction = s;
                     surfaceId = m_Segments[k].Id;
+                    segment = k;
                 }
             }
             return surfaceId != 0;
@@ -190,12 +203,25 @@ namespace Touchdown.Benchmarks
         /// <param name="fraction">Fraction of the step at the stop.</param>
         /// <param name="surfaceId">Surface id stopped on.</param>
         /// <returns>True when the solver stops inside the step on some segment.</returns>
-        public bool SolverStop(Vector2d a, Vector2d b, double target, double tolerance, out double fraction, out int surfaceId)
+        public bool SolverStop(Vector2d a, Vector2d b, double target, double tolerance, out double fraction, out int surfaceId) =>
+            SolverStop(a, b, target, tolerance, out fraction, out surfaceId, out _);
+
+        /// <summary><see cref="SolverStop(Vector2d, Vector2d, double, double, out double, out int)"/> that also names the segment (an index, −1 for none).</summary>
+        /// <param name="a">Start of the step.</param>
+        /// <param name="b">End of the step.</param>
+        /// <param name="target">Target separation T (world units).</param>
+        /// <param name="tolerance">Tolerance around T (world units).</param>
+        /// <param name="fraction">Fraction of the step at the stop.</param>
+        /// <param name="surfaceId">Surface id stopped on.</param>
+        /// <param name="segment">Index of the segment stopped on.</param>
+        /// <returns>True when the solver stops inside the step on some segment.</returns>
+        public bool SolverStop(Vector2d a, Vector2d b, double target, double tolerance, out double fraction, out int surfaceId, out int segment)
         {
             double reach = target + tolerance;
             double lo = Math.Min(a.X, b.X) - reach, hi = Math.Max(a.X, b.X) + reach;
             fraction = double.PositiveInfinity;
             surfaceId = 0;
+            segment = -1;
             for (int k = First(lo); k < m_Segments.Length && m_Segments[k].MinX <= hi; k++)
             {
                 double t = SegmentStop(a, b, m_Segments[k], target, tolerance);
@@ -203,6 +229,7 @@ namespace Touchdown.Benchmarks
                 {
                     fraction = t;
                     surfaceId = m_Segments[k].Id;
+                    segment = k;
                 }
             }
             return surfaceId != 0;

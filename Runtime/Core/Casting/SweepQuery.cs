@@ -101,10 +101,11 @@ namespace Touchdown
         /// 0 for an ordinary sweep. Positive (world units) when the solver asks the continuous-collision question of one
         /// physics step: where does the engine's time-of-impact solver stop this sweep, whose target separation is
         /// <see cref="Inflation"/> + this tolerance? Every caster may answer it as the exact sweep it also is, with the probe
-        /// inflated by <see cref="Inflation"/>; the solver then backs off to the target. A caster over static geometry that
-        /// can follow Box2D's solver piece by piece (<see cref="ReferenceCaster"/>) also answers where that sweep misses: a
-        /// probe passing a vertex can be stopped although its gap never gets below <see cref="Inflation"/>, and the hit is
-        /// then reported at the stop itself (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// inflated by <see cref="Inflation"/>; the landing solver then backs off to the target. A caster over static geometry
+        /// that can follow Box2D's solver piece by piece (<see cref="ReferenceCaster"/>) also answers where that sweep misses
+        /// or meets a surface only after the engine would have stopped the probe elsewhere: a probe passing a vertex can be
+        /// stopped although its gap never gets below <see cref="Inflation"/>, and the engine takes the earliest stop of all its
+        /// contacts. The hit is then reported at the stop itself (<see cref="CastHit.TimeOfImpactStop"/>).
         /// </summary>
         public readonly float ImpactTolerance;
 

@@ -111,7 +111,8 @@ namespace Touchdown
         /// static surfaces). The contact point slides back with the body along the surface and moves back with the surface. A start already within
         /// T − tolerance (a hit inside at fraction 0) is no TOI event of this step. The cast is the step's time-of-impact
         /// question (<see cref="SweepQuery.ImpactTolerance"/>): a caster that follows the engine's solver where the plain sweep
-        /// misses reports the solver's stop itself (<see cref="CastHit.IsTimeOfImpactStop"/>), taken without the back-off.
+        /// misses, or where another surface stops the body first, reports the solver's stop itself
+        /// (<see cref="CastHit.IsTimeOfImpactStop"/>), taken without the back-off.
         /// </summary>
         static bool TimeOfImpact<TCaster>(ref TCaster caster, ref SearchBlock block, int k, out CastHit hit, out float hitTime,
             out bool startedInside)

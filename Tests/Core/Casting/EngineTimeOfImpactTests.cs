@@ -121,6 +121,48 @@ namespace Touchdown.Tests
         }
 
         [Test]
+        public void ReferenceCaster_PassStopBeforeAPlainContactOnAnotherPiece_ReportsTheEarlierStop()
+        {
+            // The pass above stops the probe at t = ½ over (0, 0). A floor from x = ¼ at y = −0.001 lies just below the end of
+            // the path, y(t) = T + 3·tol − 5·tol·t: the exact sweep meets it where y + 0.001 = T − tol, t = 0.96. The floor's own
+            // solver cannot stop before the gap to it is below T + tol, which needs x > ¼ − T − tol (t > 0.74). Box2D's TOI
+            // phase (b2World::SolveTOI) takes the earliest time of impact of all contacts: the ledge's, at ½.
+            var world = new ReferenceWorld();
+            int ledge = world.AddEdgeChain(new[] { new Vector2(-1f, 0f), Vector2.Zero });
+            world.AddEdgeChain(new[] { new Vector2(0.25f, -0.001f), new Vector2(1f, -0.001f) });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+
+            bool plain = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit floor);
+            bool asked = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+
+            Assert.That(plain, Is.True);
+            Assert.That(floor.Fraction, Is.EqualTo(0.96f).Within(1e-3f), "the floor's plain contact");
+            Assert.That(asked, Is.True);
+            Assert.That(hit.IsTimeOfImpactStop, Is.True);
+            Assert.That(hit.SurfaceId, Is.EqualTo(ledge));
+            Assert.That(hit.Fraction, Is.EqualTo(0.5f));
+            Assert.That(hit.Point.X, Is.EqualTo(0f).Within(1e-6f));
+        }
+
+        [Test]
+        public void ReferenceCaster_PlainContactBeforeAPassStop_AnswersAsTheExactSweep()
+        {
+            // A ledge at y = 0.004 over x in [−0.3, −0.2] is met plainly before the pass at ½ (the path is 2.9–3.5 mm above it
+            // there, below T − tol): its own solver stops before its contact, so the engine stops there first.
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { new Vector2(-1f, 0f), Vector2.Zero });
+            int step = world.AddEdgeChain(new[] { new Vector2(-0.3f, 0.004f), new Vector2(-0.2f, 0.004f) });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+
+            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit plain), Is.True);
+            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit asked), Is.True);
+            Assert.That(plain.SurfaceId, Is.EqualTo(step));
+            Assert.That(asked.IsTimeOfImpactStop, Is.False);
+            Assert.That(asked.Fraction, Is.EqualTo(plain.Fraction));
+            Assert.That(asked.SurfaceId, Is.EqualTo(step));
+        }
+
+        [Test]
         public void ReferenceCaster_OneSidedChain_StopsOnlyFromItsFront()
         {
             // A one-sided chain's front is to the left of its direction: up for (−1, 0) → (0, 0). The mirrored path passes below.

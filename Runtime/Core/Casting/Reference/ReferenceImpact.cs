@@ -4,19 +4,30 @@ using System.Numerics;
 namespace Touchdown
 {
     /// <summary>
-    /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>) to a <see cref="ReferenceWorld"/>
-    /// whose exact sweep missed: Box2D's time-of-impact solver (<see cref="EngineTimeOfImpact"/>) run for every primitive the
-    /// probe comes within the target plus the tolerance of, with the gap measured as the exact sweep measures contact (the
-    /// distance from the probe centre to the primitive's core grown by the probe's core, less both radii). The earliest
-    /// stop strictly inside the sweep (on the front of a one-sided chain) is the answer. No allocation: everything lives on the stack.
+    /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>) to a <see cref="ReferenceWorld"/>:
+    /// Box2D's time-of-impact solver (<see cref="EngineTimeOfImpact"/>) run for every primitive the probe comes within the
+    /// target plus the tolerance of, with the gap measured as the exact sweep measures contact (the distance from the probe
+    /// centre to the primitive's core grown by the probe's core, less both radii). The engine's TOI phase takes the earliest
+    /// stop of all contacts, so the earliest stop strictly inside the sweep (on the front of a one-sided chain) is the
+    /// answer: where the exact sweep missed, and also where it met a primitive but the solver stops the probe on another one
+    /// first (a pass by a vertex before a plain contact later in the step). No allocation: everything lives on the stack.
     /// </summary>
     internal static class ReferenceImpact
     {
         /// <summary>
-        /// Answers the time-of-impact question <paramref name="query"/> where its exact sweep found nothing: the earliest
-        /// stop, reported as it is (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// Answers the time-of-impact question <paramref name="query"/> with the earliest solver stop before
+        /// <paramref name="maxT"/>, reported as it is (<see cref="CastHit.TimeOfImpactStop"/>). Where the exact sweep met
+        /// primitive <paramref name="plainPrimitive"/> at <paramref name="maxT"/>, that primitive's own stop competes too: when
+        /// it is the earliest, the answer is false and the exact sweep's contact stands (the caller backs off from it as usual).
         /// </summary>
-        internal static bool Cast(ReferenceWorld world, in ProbeCore probe, in SweepQuery query, out CastHit hit)
+        /// <param name="world">The world.</param>
+        /// <param name="probe">The probe's core.</param>
+        /// <param name="query">The time-of-impact question.</param>
+        /// <param name="maxT">The exact sweep's contact fraction, or 1 where it missed: only earlier stops count.</param>
+        /// <param name="plainPrimitive">The primitive of that contact, or −1.</param>
+        /// <param name="hit">The stop.</param>
+        /// <returns>True when a stop on a primitive other than <paramref name="plainPrimitive"/> is the earliest.</returns>
+        internal static bool Cast(ReferenceWorld world, in ProbeCore probe, in SweepQuery query, float maxT, int plainPrimitive, out CastHit hit)
         {
             hit = default;
             float tolerance = query.ImpactTolerance;
@@ -28,7 +39,7 @@ namespace Touchdown
                 return false;
 
             // Every pose the solver measures lies on the sweep, and it stops only where the gap is below T + tolerance: the walk
-            // and the culling are an exact sweep's with that inflation, whose bounds are never later than the first touch.
+            // and the culling are an exact sweep's with that inflation up to maxT, whose bounds are never later than the first touch.
             float reachGap = target + tolerance;
             float radius = probe.Radius + reachGap;
             Vector2 reach = probe.HalfExtent + new Vector2(reachGap, reachGap);
@@ -42,14 +53,14 @@ namespace Touchdown
             int coreCount = probe.CopyTo(core);
             Vector2 acrossCore = probe.Across;
 
-            float bestT = float.PositiveInfinity;
+            float bestT = maxT;
             int bestPrimitive = -1, bestCount = 0;
             Vector2 bestNormal = default, bestPose = default;
             Span<Vector2> bestPiece = stackalloc Vector2[ConvexSweep.k_MaxTargetVertices];
             int top = 0;
             BvhNode[] nodes = index.Node;
             BvhCapsule[] capsules = index.Capsule;
-            if (ReferenceQuery.SlabEntry(nodes[0].Min - reach, nodes[0].Max + reach, start, inv, 1f, out _))
+            if (ReferenceQuery.SlabEntry(nodes[0].Min - reach, nodes[0].Max + reach, start, inv, maxT, out _))
                 stack[top++] = 0;
             while (top > 0)
             {
@@ -58,7 +69,7 @@ namespace Touchdown
                 {
                     for (int child = node.First; child <= node.First + 1; child++)
                     {
-                        if (ReferenceQuery.ChildEntry(ref nodes[child], ref capsules[child], start, reach, inv, core, coreCount, acrossCore, radius, d, 1f,
+                        if (ReferenceQuery.ChildEntry(ref nodes[child], ref capsules[child], start, reach, inv, core, coreCount, acrossCore, radius, d, maxT,
                                 reachMax, out _))
                         {
                             stack[top++] = child;
@@ -70,8 +81,8 @@ namespace Touchdown
                 for (int k = node.First; k < node.First + node.Count; k++)
                 {
                     int p = index.Order[k];
-                    if (!ReferenceQuery.SlabEntry(store.Min[p] - reach, store.Max[p] + reach, start, inv, 1f, out _) ||
-                        !MayComeWithin(store, p, start, d, core, coreCount, acrossCore, radius, reachMax))
+                    if (!ReferenceQuery.SlabEntry(store.Min[p] - reach, store.Max[p] + reach, start, inv, maxT, out _) ||
+                        !MayComeWithin(store, p, start, d, core, coreCount, acrossCore, radius, reachMax, maxT))
                     {
                         continue;
                     }
@@ -115,7 +126,7 @@ namespace Touchdown
                 }
             }
 
-            if (bestPrimitive < 0)
+            if (bestPrimitive < 0 || bestPrimitive == plainPrimitive)
                 return false;
 
             // The contact point of the stop, found once: the piece's supporting feature toward the probe there.
@@ -128,11 +139,11 @@ namespace Touchdown
 
         /// <summary>
         /// False when the probe core, grown by <paramref name="radius"/>, cannot reach primitive <paramref name="p"/> along the
-        /// sweep: the bounds an exact sweep culls with (a segment's own bound under a capsule core, the bounding disc of a
+        /// sweep up to <paramref name="maxT"/>: the bounds an exact sweep culls with (a segment's own bound under a capsule core, the bounding disc of a
         /// primitive small beside the probe, the capsule around a segment for a round probe).
         /// </summary>
         static bool MayComeWithin(PrimitiveStore store, int p, Vector2 start, Vector2 d, Span<Vector2> core, int coreCount, Vector2 acrossCore,
-            float radius, float reachMax)
+            float radius, float reachMax, float maxT)
         {
             int n = store.VertexCount[p];
             int first = store.First[p];
@@ -140,13 +151,13 @@ namespace Touchdown
             if (n == 2 && coreCount == 2)
             {
                 Vector2 a = store.Points[first], b = store.Points[first + 1];
-                return CapsuleBound.ParallelogramEntry(a - start, b - start, ReferenceQuery.UnitNormal(b - a), store.Radius[p] + radius, core, acrossCore, d, 1f,
+                return CapsuleBound.ParallelogramEntry(a - start, b - start, ReferenceQuery.UnitNormal(b - a), store.Radius[p] + radius, core, acrossCore, d, maxT,
                     out _);
             }
             if (n == 2 && coreCount == 1)
-                return CapsuleBound.Entry(store.Points[first] - start, store.Points[first + 1] - start, store.Radius[p] + radius, d, 1f, out _);
+                return CapsuleBound.Entry(store.Points[first] - start, store.Points[first + 1] - start, store.Radius[p] + radius, d, maxT, out _);
             return !(coreCount <= 2 && bound < ReferenceQuery.k_SmallPrimitive * reachMax) ||
-                CapsuleBound.DiscEntry(store.BoundCenter[p] - start, bound + radius, core, coreCount, d, 1f, out _);
+                CapsuleBound.DiscEntry(store.BoundCenter[p] - start, bound + radius, core, coreCount, d, maxT, out _);
         }
     }
 }

@@ -228,7 +228,7 @@ namespace Touchdown
             }
 
             if (bestPrimitive < 0)
-                return !conservative && query.ImpactTolerance > 0f && ReferenceImpact.Cast(world, probe, query, out hit);
+                return !conservative && query.ImpactTolerance > 0f && ReferenceImpact.Cast(world, probe, query, 1f, -1, out hit);
 
             Vector2 centroid = start + bestT * d;
             if (bestFromBound)
@@ -238,6 +238,10 @@ namespace Touchdown
                 return false;
 
             hit = new CastHit(contact, bestNormal, centroid, bestT, store.SurfaceId[bestPrimitive], bestInside);
+            // A time-of-impact question: the engine stops at the earliest stop of all its contacts, which can be a pass by a
+            // vertex of another primitive before this contact.
+            if (!conservative && !bestInside && query.ImpactTolerance > 0f && ReferenceImpact.Cast(world, probe, query, bestT, bestPrimitive, out CastHit stop))
+                hit = stop;
             return true;
         }
 
