@@ -163,6 +163,27 @@ namespace Touchdown.Tests
         }
 
         [Test]
+        public void ReferenceCaster_LongSlopeEndingWithinTheTolerance_DoesNotStop()
+        {
+            // A point coming down onto the long slope y = x from (−0.2, 0.16) to (−0.003, 0.003): the gap (y − x)/√2 falls
+            // linearly from 0.2546 to 0.00424, within the tolerance of T at the end, and the closest point lies inside the slope
+            // throughout, so the solver's axis (the slope's normal) gives the gap itself: no stop in this step, the contact is
+            // the next collide phase's. The slope is far longer than the sweep's box: cut to that box, the piece's cut end is
+            // the point closest to the probe at the start of the step.
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { new Vector2(-500f, -500f), new Vector2(500f, 500f) });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+            var start = new Vector2(-0.2f, 0.16f);
+            var end = new Vector2(-0.003f, 0.003f);
+
+            bool plain = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, false), out _);
+            bool asked = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+
+            Assert.That(plain, Is.False, "the gap never gets below T − tolerance");
+            Assert.That(asked, Is.False, $"stopped at {hit.Fraction}");
+        }
+
+        [Test]
         public void ReferenceCaster_OneSidedChain_StopsOnlyFromItsFront()
         {
             // A one-sided chain's front is to the left of its direction: up for (−1, 0) → (0, 0). The mirrored path passes below.

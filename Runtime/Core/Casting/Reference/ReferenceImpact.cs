@@ -44,6 +44,13 @@ namespace Touchdown
             float radius = probe.Radius + reachGap;
             Vector2 reach = probe.HalfExtent + new Vector2(reachGap, reachGap);
             float reachMax = Math.Max(reach.X, reach.Y);
+            // A long segment is cut to the sweep's box for precision (ReferenceQuery.ClipSegment), but the solver measures the
+            // gap at poses where the probe is still far (its first axis comes from the closest features at the start of the
+            // step), and a cut end closest there would be a vertex the segment lacks: a tilted axis, and a stop Box2D never
+            // makes. The gap at any pose is at most the box's diagonal, so the closest point lies within that diagonal plus the
+            // probe's extent of the pose: cut with the box grown by more than both, and it is always inside the part kept.
+            float grow = Math.Abs(d.X) + Math.Abs(d.Y) + 4f * (reach.X + reach.Y) + 0.05f;
+            Vector2 clipReach = reach + new Vector2(grow, grow);
             var inv = new Vector2(ReferenceQuery.Inverse(d.X), ReferenceQuery.Inverse(d.Y));
             Span<Vector2> core = stackalloc Vector2[ConvexSweep.k_MaxProbeVertices];
             Span<Vector2> piece = stackalloc Vector2[ConvexSweep.k_MaxTargetVertices];
@@ -91,7 +98,7 @@ namespace Touchdown
                     int first = store.First[p];
                     if (n == 2)
                     {
-                        if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, reach, piece))
+                        if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, clipReach, piece))
                             continue;
                     }
                     else
