@@ -21,7 +21,7 @@ namespace Touchdown.Conformance
 
         // Verdicts that may differ from Box2D's: float rounding where the solver's tests sit on their thresholds (Box2D
         // warm-starts its distance queries and evaluates its axes from transforms, the core from gaps). The seeded runs show
-        // 1 (solver) and 2 (caster) in about 14 600 sweeps; the distance rule alone is wrong in about 1 800.
+        // 1 (solver) and 0 (caster) in about 14 600 sweeps; the distance rule alone is wrong in about 1 800.
         const int k_AllowedDisagreements = 4;
 
         /// <summary>
@@ -114,6 +114,57 @@ namespace Touchdown.Conformance
             Assert.That(times.Count, Is.GreaterThan(500), "too few solver stops to test");
             Assert.That(plainStops, Is.GreaterThan(cases / 2), "too few plain contacts to test");
             Assert.That(Percentile(times, 0.99), Is.LessThan(1e-4f), "solver stop times differ from b2TimeOfImpact's");
+        }
+
+        /// <summary>
+        /// A <see cref="ReferenceCaster"/> asked the time-of-impact question past a ledge's corner and on towards a floor the
+        /// exact sweep meets names the surface <c>b2World::SolveTOI</c> would stop the probe on, the earliest of the two
+        /// pieces' <c>b2TimeOfImpact</c>: where that is the ledge and the pass stays above T − tolerance, the hit is the solver's
+        /// stop there, at Box2D's time.
+        /// </summary>
+        [Test]
+        public void ReferenceCaster_PassingALedgeBeforeAFloor_StopsOnThePieceBox2DStopsOnFirst()
+        {
+            var rng = new Random(k_Seed + 2);
+            var times = new List<float>();
+            int cases = 0, disagreements = 0, floorFirst = 0;
+            string firstDisagreement = null;
+            float target = EngineContact.ToiSeparation(BodyMapping.ContactOffset);
+            float tolerance = Math.Min(EngineContact.k_ToiTolerance, target);
+            for (int i = 0; i < k_Cases / 4; i++)
+            {
+                LedgeAndFloorCase c = LedgeAndFloorCase.Make(rng);
+                if (!c.IsUsable)
+                    continue;
+                cases++;
+                int box2d = c.Box2DStops(out float tBox2D);
+                var caster = new ReferenceCaster(c.ReferenceWorld(), c.ReferenceProbe());
+                int surface = caster.Cast(new SweepQuery(c.Start, c.End, target - tolerance, tolerance, 0f, 0f), out CastHit h) && !h.StartedInside
+                    ? h.SurfaceId
+                    : 0;
+                if (surface != box2d)
+                {
+                    disagreements++;
+                    firstDisagreement ??= $"case {i}: {c}; Box2D stops on {box2d} at {tBox2D.ToString("R", CultureInfo.InvariantCulture)}, caster on {surface} at "
+                        + h.Fraction.ToString("R", CultureInfo.InvariantCulture);
+                }
+                else if (surface == 1 && h.IsTimeOfImpactStop)
+                {
+                    times.Add(Math.Abs(h.Fraction - tBox2D)); // (a few passes dip below T − tolerance between the draw's samples: plain contacts)
+                }
+                else if (surface == 2)
+                {
+                    floorFirst++;
+                }
+            }
+
+            TestContext.Progress.WriteLine($"b2TimeOfImpact vs ReferenceCaster past a ledge before a floor (seed {k_Seed + 2}): {cases} sweeps, "
+                + $"{disagreements} verdicts differ, {times.Count} ledge stops, {floorFirst} floor contacts, {Spread(times)}"
+                + (firstDisagreement != null ? "; first difference " + firstDisagreement : ""));
+            Assert.That(disagreements, Is.LessThanOrEqualTo(k_AllowedDisagreements), $"seed {k_Seed + 2}: {firstDisagreement}");
+            Assert.That(times.Count, Is.GreaterThan(cases / 2), "too few ledge stops to test");
+            Assert.That(floorFirst, Is.GreaterThan(100), "too few floor contacts to test");
+            Assert.That(Percentile(times, 0.99), Is.LessThan(1e-4f), "ledge stop times differ from b2TimeOfImpact's");
         }
 
         static string Verdict(bool stops, float t) => stops ? "stops at " + t.ToString("R", CultureInfo.InvariantCulture) : "no stop";
