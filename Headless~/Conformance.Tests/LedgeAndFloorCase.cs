@@ -107,7 +107,7 @@ namespace Touchdown.Conformance
         {
             B2Geometry.ToiState state = B2Geometry.TimeOfImpact(B2Geometry.MakeProxy(piece, k_Skin), B2Geometry.Sweep(Vector2.Zero, Vector2.Zero, Vector2.Zero),
                 B2Geometry.MakeProxy(m_Probe, m_ProbeRadius), B2Geometry.Sweep(Vector2.Zero, Start, End), 1f, out t);
-            return state == B2Geometry.ToiState.Touching && t < 1f - 10f * 1.1920929e-7f; // b2World::SolveTOI ignores t ≥ 1 − 10·FLT_EPSILON
+            return state == B2Geometry.ToiState.Touching && !(t > 1f - 10f * 1.1920929e-7f); // b2World::SolveTOI: none above 1 − 10·FLT_EPSILON
         }
 
         float Gap(Vector2[] piece, Vector2 pose, float bottom) =>

@@ -149,7 +149,7 @@ namespace Touchdown.Conformance
             Native.Proxy piece = B2Geometry.MakeProxy(m_Piece, m_PieceRadius), probe = B2Geometry.MakeProxy(m_Probe, m_ProbeRadius);
             B2Geometry.ToiState state = B2Geometry.TimeOfImpact(piece, B2Geometry.Sweep(Vector2.Zero, Vector2.Zero, Vector2.Zero),
                 probe, B2Geometry.Sweep(Vector2.Zero, Start, End), 1f, out t);
-            return state == B2Geometry.ToiState.Touching && t < 1f - 10f * float.Epsilon;
+            return state == B2Geometry.ToiState.Touching && !(t > 1f - 10f * 1.1920929e-7f); // b2World::SolveTOI: none above 1 − 10·FLT_EPSILON
         }
 
         /// <summary>Core distance (no radii) between the piece and the probe centred at <paramref name="pose"/>, by <c>b2Distance</c>.</summary>

@@ -35,9 +35,9 @@ namespace Touchdown
 
         /// <summary>
         /// True for the answer to a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>) given as the engine's
-        /// own time-of-impact solver stops the body: <see cref="Fraction"/> is where the separation is the target, the
-        /// solver's stop, not where the probe inflated by <see cref="SweepQuery.Inflation"/> touches; the fixed-step model
-        /// takes it as it is. False for every other hit.
+        /// own time-of-impact solver stops the body: <see cref="Fraction"/> is the solver's stop, where the separation is
+        /// within the solver's tolerance of its target, not where the probe inflated by <see cref="SweepQuery.Inflation"/>
+        /// touches; the fixed-step model takes it as it is. False for every other hit.
         /// </summary>
         public readonly bool IsTimeOfImpactStop;
 

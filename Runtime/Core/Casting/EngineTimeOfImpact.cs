@@ -34,6 +34,9 @@ namespace Touchdown
         const int k_MaxIterations = 20;
         const int k_MaxRootIterations = 50;
 
+        // b2World::SolveTOI takes no event when the earliest time of impact exceeds 1 − 10·FLT_EPSILON.
+        const float k_LastEvent = 1f - 10f * 1.1920929e-7f;
+
         readonly Vector2 m_Start;
         readonly Vector2 m_End;
         readonly float m_Target;
@@ -104,7 +107,7 @@ namespace Touchdown
             {
                 // Touching at t₁; at the start that is a contact the collide phase already sees, at the end one left to it.
                 m_Done = true;
-                if (gap > 0f && t1 > 0f && t1 < 1f)
+                if (gap > 0f && t1 > 0f && t1 <= k_LastEvent)
                 {
                     Stopped = true;
                     Fraction = t1;
