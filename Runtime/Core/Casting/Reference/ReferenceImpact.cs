@@ -94,36 +94,12 @@ namespace Touchdown
                         continue;
                     }
 
-                    int n = store.VertexCount[p];
-                    int first = store.First[p];
-                    if (n == 2)
+                    // The contact's own primitive is solved only if another one stops first (the usual case is none).
+                    if (p == plainPrimitive || !Stops(store, p, probe.Radius, start, d, clipReach, target, tolerance, core, coreCount, piece, moved, sum,
+                            out EngineTimeOfImpact solver, out int n) || !(solver.Fraction < bestT))
                     {
-                        if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, clipReach, piece))
-                            continue;
-                    }
-                    else
-                    {
-                        for (int i = 0; i < n; i++)
-                            piece[i] = store.Points[first + i] - start;
-                    }
-
-                    float radii = store.Radius[p] + probe.Radius;
-                    var solver = new EngineTimeOfImpact(Vector2.Zero, d, target, tolerance);
-                    while (solver.Next(out Vector2 pose))
-                    {
-                        // The piece relative to the probe centre at the pose, grown by the probe's core: its distance from the
-                        // origin less both radii is the gap.
-                        for (int i = 0; i < n; i++)
-                            moved[i] = piece[i] - pose;
-                        int count = ConvexSweep.MinkowskiSum(moved, n, core, coreCount, sum);
-                        float distance = ConvexDistance.FromOrigin(sum, count, ConvexDistance.IsProper(sum, count), d, out Vector2 normal);
-                        solver.Measure(distance - radii, normal);
-                    }
-
-                    if (!solver.Stopped || !(solver.Fraction < bestT))
                         continue;
-                    if (store.OneSided[p] && !(Vector2.Dot(solver.Normal, new Vector2(piece[0].Y - piece[1].Y, piece[1].X - piece[0].X)) > 0f))
-                        continue; // a one-sided chain is touched only from its front
+                    }
                     bestT = solver.Fraction;
                     bestPrimitive = p;
                     bestNormal = solver.Normal;
@@ -133,8 +109,13 @@ namespace Touchdown
                 }
             }
 
-            if (bestPrimitive < 0 || bestPrimitive == plainPrimitive)
+            if (bestPrimitive < 0)
                 return false;
+            if (plainPrimitive >= 0 && Stops(store, plainPrimitive, probe.Radius, start, d, clipReach, target, tolerance, core, coreCount, piece, moved, sum,
+                    out EngineTimeOfImpact plain, out _) && !(bestT < plain.Fraction))
+            {
+                return false; // the engine stops on the exact sweep's primitive first: its contact stands
+            }
 
             // The contact point of the stop, found once: the piece's supporting feature toward the probe there.
             for (int i = 0; i < bestCount; i++)
@@ -142,6 +123,45 @@ namespace Touchdown
             Vector2 point = bestPose + ContactFeatures.Point(moved, bestCount, store.Radius[bestPrimitive], core, coreCount, Vector2.Zero, bestNormal);
             hit = CastHit.TimeOfImpactStop(start + point, bestNormal, start + bestPose, bestT, store.SurfaceId[bestPrimitive]);
             return true;
+        }
+
+        /// <summary>
+        /// Runs the solver for primitive <paramref name="p"/> over the sweep (<paramref name="start"/> + t·<paramref name="d"/>):
+        /// true when it stops inside the sweep, on the front of a one-sided chain. <paramref name="piece"/> keeps the primitive
+        /// relative to the start (a segment cut to the box grown by <paramref name="clipReach"/>), <paramref name="n"/> its count.
+        /// </summary>
+        static bool Stops(PrimitiveStore store, int p, float probeRadius, Vector2 start, Vector2 d, Vector2 clipReach, float target, float tolerance,
+            Span<Vector2> core, int coreCount, Span<Vector2> piece, Span<Vector2> moved, Span<Vector2> sum, out EngineTimeOfImpact solver, out int n)
+        {
+            solver = default;
+            n = store.VertexCount[p];
+            int first = store.First[p];
+            if (n == 2)
+            {
+                if (!ReferenceQuery.ClipSegment(store.Points[first], store.Points[first + 1], start, d, clipReach, piece))
+                    return false;
+            }
+            else
+            {
+                for (int i = 0; i < n; i++)
+                    piece[i] = store.Points[first + i] - start;
+            }
+
+            float radii = store.Radius[p] + probeRadius;
+            solver = new EngineTimeOfImpact(Vector2.Zero, d, target, tolerance);
+            while (solver.Next(out Vector2 pose))
+            {
+                // The piece relative to the probe centre at the pose, grown by the probe's core: its distance from the origin
+                // less both radii is the gap.
+                for (int i = 0; i < n; i++)
+                    moved[i] = piece[i] - pose;
+                int count = ConvexSweep.MinkowskiSum(moved, n, core, coreCount, sum);
+                float distance = ConvexDistance.FromOrigin(sum, count, ConvexDistance.IsProper(sum, count), d, out Vector2 normal);
+                solver.Measure(distance - radii, normal);
+            }
+
+            // A one-sided chain is touched only from its front.
+            return solver.Stopped && (!store.OneSided[p] || Vector2.Dot(solver.Normal, new Vector2(piece[0].Y - piece[1].Y, piece[1].X - piece[0].X)) > 0f);
         }
 
         /// <summary>
