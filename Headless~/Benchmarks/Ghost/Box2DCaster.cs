@@ -125,37 +125,44 @@ namespace Touchdown.Benchmarks
             float bestT = maxT;
             int best = -1;
             Vector2 bestNormal = default, bestPoint = default;
-            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
             for (int i = 0; i < found; i++)
             {
                 int index = m_Level.IndexOf(m_Found[i]);
-                if (index < 0 || !(PathDistance(m_Level.Core(index), start, reached) - m_BoundingRadius < target + tolerance))
-                    continue; // the probe never comes within T + tolerance of this fixture, so the solver cannot stop on it
-                var solver = new EngineTimeOfImpact(start, end, target, tolerance);
-                Vector2 point = default;
-                while (solver.Next(out Vector2 pose))
+                // The probe never comes within T + tolerance of a fixture far from its path, so the solver cannot stop on it;
+                // the sweep's own fixture is solved only when another one stops first.
+                if (index < 0 || index == plain || !(PathDistance(m_Level.Core(index), start, reached) - m_BoundingRadius < target + tolerance) ||
+                    !Stops(index, start, end, target, tolerance, out EngineTimeOfImpact solver, out Vector2 point) || !(solver.Fraction < bestT))
                 {
-                    Native.DistanceOutput o = B2Geometry.Distance(m_Level.Core(index), identity, m_Probe, B2Geometry.Transform(pose));
-                    var a = new Vector2(o.Ax, o.Ay);
-                    Vector2 n = new Vector2(o.Bx, o.By) - a;
-                    float length = n.Length();
-                    solver.Measure(length > 0f ? o.Distance : 0f, length > 0f ? n / length : default);
-                    point = a; // the last measurement is the stop's
+                    continue;
                 }
-
-                if (solver.Stopped && solver.Fraction < bestT)
-                {
-                    bestT = solver.Fraction;
-                    best = index;
-                    bestNormal = solver.Normal;
-                    bestPoint = point;
-                }
+                bestT = solver.Fraction;
+                best = index;
+                bestNormal = solver.Normal;
+                bestPoint = point;
             }
 
-            if (best < 0 || best == plain)
+            if (best < 0 || (plain >= 0 && Stops(plain, start, end, target, tolerance, out EngineTimeOfImpact own, out _) && !(bestT < own.Fraction)))
                 return false;
             hit = CastHit.TimeOfImpactStop(bestPoint, bestNormal, start + bestT * d, bestT, best + 1);
             return true;
+        }
+
+        /// <summary>The solver for fixture <paramref name="index"/> over the sweep, fed <c>b2Distance</c> gaps: true when it stops inside it.</summary>
+        bool Stops(int index, Vector2 start, Vector2 end, float target, float tolerance, out EngineTimeOfImpact solver, out Vector2 point)
+        {
+            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
+            solver = new EngineTimeOfImpact(start, end, target, tolerance);
+            point = default;
+            while (solver.Next(out Vector2 pose))
+            {
+                Native.DistanceOutput o = B2Geometry.Distance(m_Level.Core(index), identity, m_Probe, B2Geometry.Transform(pose));
+                var a = new Vector2(o.Ax, o.Ay);
+                Vector2 n = new Vector2(o.Bx, o.By) - a;
+                float length = n.Length();
+                solver.Measure(length > 0f ? o.Distance : 0f, length > 0f ? n / length : default);
+                point = a; // the last measurement is the stop's
+            }
+            return solver.Stopped;
         }
 
         /// <summary>Distance from the probe centre's path a → b to a fixture's core outline (0 where the path crosses it).</summary>
