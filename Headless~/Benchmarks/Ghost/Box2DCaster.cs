@@ -97,61 +97,70 @@ namespace Touchdown.Benchmarks
                 return Ray(start, query.End, out hit);
 
             if (!m_Level.World.Sweep(m_Probe, start, query.End, inflation, query.Conservative, out Native.SweepHit h))
-                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, out hit);
+                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, 1f, -1, out hit);
+            // A time-of-impact question that hits is answered by the sweep alone: Box2D could stop earlier on another fixture the
+            // probe passes by a vertex, in the same step (ReferenceCaster looks for that stop; the benchmark measures steps).
             hit = new CastHit(new Vector2(h.Px, h.Py), new Vector2(h.Nx, h.Ny), start + h.Fraction * d, h.Fraction, (int)h.UserId, h.StartedInside != 0);
             return true;
         }
 
         /// <summary>
-        /// The rest of a time-of-impact question whose sweep missed (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's
-        /// time-of-impact solver as the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture the broad phase
-        /// finds within the target plus the tolerance of the sweep, each gap a <c>b2Distance</c> between the fixture's core and
-        /// the probe. The earliest stop is reported as it is (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's time-of-impact solver as
+        /// the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture the broad phase finds within the target
+        /// plus the tolerance of the sweep up to <paramref name="maxT"/> (the sweep's contact, or 1 where it missed), each gap a
+        /// <c>b2Distance</c> between the fixture's core and the probe. The earliest stop is reported as it is
+        /// (<see cref="CastHit.TimeOfImpactStop"/>) unless it is on fixture <paramref name="plain"/>, the sweep's contact,
+        /// which then stands.
         /// </summary>
-        bool Impact(in SweepQuery query, out CastHit hit)
+        bool Impact(in SweepQuery query, float maxT, int plain, out CastHit hit)
         {
             hit = default;
             float tolerance = query.ImpactTolerance;
             float target = MathF.Max(query.Inflation, 0f) + tolerance;
-            Vector2 start = query.Start, end = query.End, d = end - start;
+            Vector2 start = query.Start, end = query.End, d = end - start, reached = start + maxT * d;
             Vector2 extent = m_HalfExtent + new Vector2(target + tolerance);
-            int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, end) - extent, Vector2.Max(start, end) + extent, m_Found), m_Found.Length);
-            // b2Distance works in world coordinates in float: a few roundings of them (see EngineTimeOfImpact's margin).
-            float margin = 4f * 5.96e-8f * (1f + MathF.Abs(start.X) + MathF.Abs(start.Y) + MathF.Abs(d.X) + MathF.Abs(d.Y) + target);
-            float bestT = float.PositiveInfinity;
+            int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, reached) - extent, Vector2.Max(start, reached) + extent, m_Found), m_Found.Length);
+            float bestT = maxT;
             int best = -1;
             Vector2 bestNormal = default, bestPoint = default;
-            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
             for (int i = 0; i < found; i++)
             {
                 int index = m_Level.IndexOf(m_Found[i]);
-                if (index < 0 || !(PathDistance(m_Level.Core(index), start, end) - m_BoundingRadius < target + tolerance))
-                    continue; // the probe never comes within T + tolerance of this fixture, so the solver cannot stop on it
-                var solver = new EngineTimeOfImpact(start, end, target, tolerance, margin);
-                Vector2 point = default;
-                while (solver.Next(out Vector2 pose))
+                // The probe never comes within T + tolerance of a fixture far from its path, so the solver cannot stop on it;
+                // the sweep's own fixture is solved only when another one stops first.
+                if (index < 0 || index == plain || !(PathDistance(m_Level.Core(index), start, reached) - m_BoundingRadius < target + tolerance) ||
+                    !Stops(index, start, end, target, tolerance, out EngineTimeOfImpact solver, out Vector2 point) || !(solver.Fraction < bestT))
                 {
-                    Native.DistanceOutput o = B2Geometry.Distance(m_Level.Core(index), identity, m_Probe, B2Geometry.Transform(pose));
-                    var a = new Vector2(o.Ax, o.Ay);
-                    Vector2 n = new Vector2(o.Bx, o.By) - a;
-                    float length = n.Length();
-                    solver.Measure(length > 0f ? o.Distance : 0f, length > 0f ? n / length : default);
-                    point = a; // the last measurement is the stop's
+                    continue;
                 }
-
-                if (solver.Stopped && solver.Fraction < bestT)
-                {
-                    bestT = solver.Fraction;
-                    best = index;
-                    bestNormal = solver.Normal;
-                    bestPoint = point;
-                }
+                bestT = solver.Fraction;
+                best = index;
+                bestNormal = solver.Normal;
+                bestPoint = point;
             }
 
-            if (best < 0)
+            if (best < 0 || (plain >= 0 && Stops(plain, start, end, target, tolerance, out EngineTimeOfImpact own, out _) && !(bestT < own.Fraction)))
                 return false;
             hit = CastHit.TimeOfImpactStop(bestPoint, bestNormal, start + bestT * d, bestT, best + 1);
             return true;
+        }
+
+        /// <summary>The solver for fixture <paramref name="index"/> over the sweep, fed <c>b2Distance</c> gaps: true when it stops inside it.</summary>
+        bool Stops(int index, Vector2 start, Vector2 end, float target, float tolerance, out EngineTimeOfImpact solver, out Vector2 point)
+        {
+            Native.Transform identity = B2Geometry.Transform(Vector2.Zero);
+            solver = new EngineTimeOfImpact(start, end, target, tolerance);
+            point = default;
+            while (solver.Next(out Vector2 pose))
+            {
+                Native.DistanceOutput o = B2Geometry.Distance(m_Level.Core(index), identity, m_Probe, B2Geometry.Transform(pose));
+                var a = new Vector2(o.Ax, o.Ay);
+                Vector2 n = new Vector2(o.Bx, o.By) - a;
+                float length = n.Length();
+                solver.Measure(length > 0f ? o.Distance : 0f, length > 0f ? n / length : default);
+                point = a; // the last measurement is the stop's
+            }
+            return solver.Stopped;
         }
 
         /// <summary>Distance from the probe centre's path a → b to a fixture's core outline (0 where the path crosses it).</summary>

@@ -20,9 +20,9 @@ namespace Touchdown.Tests
         static readonly Vector2 s_Start = new Vector2(-0.5f, k_Target + 3f * k_Tolerance);
         static readonly Vector2 s_End = new Vector2(0.5f, k_Target - 2f * k_Tolerance);
 
-        static EngineTimeOfImpact Run(Vector2 start, Vector2 end, Vector2 segmentEnd, float margin = 0f)
+        static EngineTimeOfImpact Run(Vector2 start, Vector2 end, Vector2 segmentEnd)
         {
-            var solver = new EngineTimeOfImpact(start, end, k_Target, k_Tolerance, margin);
+            var solver = new EngineTimeOfImpact(start, end, k_Target, k_Tolerance);
             int measured = 0;
             while (solver.Next(out Vector2 pose))
             {
@@ -66,17 +66,6 @@ namespace Touchdown.Tests
             Assert.That(solver.Stopped, Is.True);
             Assert.That(solver.Fraction, Is.EqualTo(0.5f));
             Assert.That(solver.Pose.X, Is.EqualTo(0f).Within(1e-6f));
-        }
-
-        [Test]
-        public void OverALongFace_EndingJustBelowTheTolerance_StopsUnlessWithinTheMargin()
-        {
-            // y(1) = T − tol − 2 µm over a face: below T − tolerance, so the solver stops; with a margin of 5 µm (a caller's
-            // float noise) the end lies within it and the caller's plain verdict (no contact in this step) stands.
-            var end = new Vector2(0.5f, k_Target - k_Tolerance - 2e-6f);
-
-            Assert.That(Run(s_Start, end, new Vector2(1f, 0f)).Stopped, Is.True);
-            Assert.That(Run(s_Start, end, new Vector2(1f, 0f), margin: 5e-6f).Stopped, Is.False);
         }
 
         [Test]
@@ -129,6 +118,69 @@ namespace Touchdown.Tests
             Assert.That(asked.IsTimeOfImpactStop, Is.False);
             Assert.That(asked.Fraction, Is.EqualTo(plain.Fraction));
             Assert.That(asked.Point, Is.EqualTo(plain.Point));
+        }
+
+        [Test]
+        public void ReferenceCaster_PassStopBeforeAPlainContactOnAnotherPiece_ReportsTheEarlierStop()
+        {
+            // The pass above stops the probe at t = ½ over (0, 0). A floor from x = ¼ at y = −0.001 lies just below the end of
+            // the path, y(t) = T + 3·tol − 5·tol·t: the exact sweep meets it where y + 0.001 = T − tol, t = 0.96. The floor's own
+            // solver cannot stop before the gap to it is below T + tol, which needs x > ¼ − T − tol (t > 0.74). Box2D's TOI
+            // phase (b2World::SolveTOI) takes the earliest time of impact of all contacts: the ledge's, at ½.
+            var world = new ReferenceWorld();
+            int ledge = world.AddEdgeChain(new[] { new Vector2(-1f, 0f), Vector2.Zero });
+            world.AddEdgeChain(new[] { new Vector2(0.25f, -0.001f), new Vector2(1f, -0.001f) });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+
+            bool plain = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit floor);
+            bool asked = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+
+            Assert.That(plain, Is.True);
+            Assert.That(floor.Fraction, Is.EqualTo(0.96f).Within(1e-3f), "the floor's plain contact");
+            Assert.That(asked, Is.True);
+            Assert.That(hit.IsTimeOfImpactStop, Is.True);
+            Assert.That(hit.SurfaceId, Is.EqualTo(ledge));
+            Assert.That(hit.Fraction, Is.EqualTo(0.5f));
+            Assert.That(hit.Point.X, Is.EqualTo(0f).Within(1e-6f));
+        }
+
+        [Test]
+        public void ReferenceCaster_PlainContactBeforeAPassStop_AnswersAsTheExactSweep()
+        {
+            // A ledge at y = 0.004 over x in [−0.3, −0.2] is met plainly before the pass at ½ (the path is 2.9–3.5 mm above it
+            // there, below T − tol): its own solver stops before its contact, so the engine stops there first.
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { new Vector2(-1f, 0f), Vector2.Zero });
+            int step = world.AddEdgeChain(new[] { new Vector2(-0.3f, 0.004f), new Vector2(-0.2f, 0.004f) });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+
+            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit plain), Is.True);
+            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit asked), Is.True);
+            Assert.That(plain.SurfaceId, Is.EqualTo(step));
+            Assert.That(asked.IsTimeOfImpactStop, Is.False);
+            Assert.That(asked.Fraction, Is.EqualTo(plain.Fraction));
+            Assert.That(asked.SurfaceId, Is.EqualTo(step));
+        }
+
+        [Test]
+        public void ReferenceCaster_LongSlopeEndingWithinTheTolerance_DoesNotStop()
+        {
+            // A point coming down onto the long slope y = x from (−0.2, 0.16) to (−0.003, 0.003): the gap (y − x)/√2 falls
+            // linearly from 0.2546 to 0.00424, within the tolerance of T at the end, and the closest point lies inside the slope
+            // throughout, so the solver's axis (the slope's normal) gives the gap itself: no stop in this step, the contact is
+            // the next collide phase's. The slope is far longer than the sweep's box: cut to that box, the piece's cut end is
+            // the point closest to the probe at the start of the step.
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { new Vector2(-500f, -500f), new Vector2(500f, 500f) });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+            var start = new Vector2(-0.2f, 0.16f);
+            var end = new Vector2(-0.003f, 0.003f);
+
+            bool plain = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, false), out _);
+            bool asked = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+
+            Assert.That(plain, Is.False, "the gap never gets below T − tolerance");
+            Assert.That(asked, Is.False, $"stopped at {hit.Fraction}");
         }
 
         [Test]

@@ -19,5 +19,8 @@ namespace Touchdown
 
         /// <summary>The subtree's first primitive (its leftmost leaf's first entry).</summary>
         internal int AnyPrimitive;
+
+        /// <summary>The surface id every primitive of the subtree shares, or 0 when they belong to several shapes.</summary>
+        internal int SingleSurface;
     }
 }

@@ -72,6 +72,10 @@ namespace Touchdown
                 n.First = lo;
                 n.Count = hi - lo;
                 Capsule[node].AnyPrimitive = Order[lo];
+                int surface = store.SurfaceId[Order[lo]];
+                for (int i = lo + 1; i < hi && surface != 0; i++)
+                    surface = store.SurfaceId[Order[i]] == surface ? surface : 0;
+                Capsule[node].SingleSurface = surface;
                 return;
             }
 
@@ -85,6 +89,8 @@ namespace Touchdown
             BuildNode(store, left, lo, mid);
             BuildNode(store, left + 1, mid, hi);
             Capsule[node].AnyPrimitive = Capsule[left].AnyPrimitive;
+            int single = Capsule[left].SingleSurface;
+            Capsule[node].SingleSurface = single == Capsule[left + 1].SingleSurface ? single : 0;
         }
 
         /// <summary>
