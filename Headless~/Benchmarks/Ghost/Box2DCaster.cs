@@ -31,7 +31,7 @@ namespace Touchdown.Benchmarks
         readonly Native.Proxy m_Probe;
         readonly bool m_IsPoint;
         readonly Vector2 m_HalfExtent;
-        readonly IntPtr[] m_Found;
+        readonly int[] m_Candidates;
         readonly float m_BoundingRadius;
 
         /// <summary>Creates a caster that sweeps <paramref name="probe"/> through <paramref name="level"/>.</summary>
@@ -77,7 +77,7 @@ namespace Touchdown.Benchmarks
             }
             m_Probe = B2Geometry.MakeProxy(points.Slice(0, count), radius);
             m_HalfExtent = count == 1 ? new Vector2(radius) : new Vector2(MathF.Abs(points[0].X), MathF.Abs(points[0].Y)) + new Vector2(radius);
-            m_Found = new IntPtr[64];
+            m_Candidates = new int[64];
             m_BoundingRadius = count == 1 ? radius : m_HalfExtent.Length();
             m_IsPoint = probe.Kind == CastShape.Ray || (count == 1 && radius == 0f);
         }
@@ -106,9 +106,10 @@ namespace Touchdown.Benchmarks
 
         /// <summary>
         /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's time-of-impact solver as
-        /// the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture the broad phase finds within the target
-        /// plus the tolerance of the sweep up to <paramref name="maxT"/> (the sweep's contact, or 1 where it missed), each gap a
-        /// <c>b2Distance</c> between the fixture's core and the probe. The earliest stop is reported as it is
+        /// the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture whose box lies within the target plus the
+        /// tolerance of the sweep up to <paramref name="maxT"/> (the sweep's contact, or 1 where it missed; candidates from the
+        /// level's table of boxes, <see cref="Box2DLevel.Overlapping"/>, no native call) and whose core the probe's path comes
+        /// that near, each gap a <c>b2Distance</c> between the fixture's core and the probe. The earliest stop is reported as it is
         /// (<see cref="CastHit.TimeOfImpactStop"/>) unless it is on fixture <paramref name="plain"/>, the sweep's contact,
         /// which then stands.
         /// </summary>
@@ -119,13 +120,13 @@ namespace Touchdown.Benchmarks
             float target = MathF.Max(query.Inflation, 0f) + tolerance;
             Vector2 start = query.Start, end = query.End, d = end - start, reached = start + maxT * d;
             Vector2 extent = m_HalfExtent + new Vector2(target + tolerance);
-            int found = Math.Min(m_Level.World.QueryAabb(Vector2.Min(start, reached) - extent, Vector2.Max(start, reached) + extent, m_Found), m_Found.Length);
+            int found = m_Level.Overlapping(Vector2.Min(start, reached) - extent, Vector2.Max(start, reached) + extent, m_Candidates);
             float bestT = maxT;
             int best = -1;
             Vector2 bestNormal = default, bestPoint = default;
             for (int i = 0; i < found; i++)
             {
-                int index = m_Level.IndexOf(m_Found[i]);
+                int index = m_Candidates[i];
                 // The probe never comes within T + tolerance of a fixture far from its path, so the solver cannot stop on it;
                 // the sweep's own fixture is solved only when another one stops first.
                 if (index < 0 || index == plain || !(PathDistance(m_Level.Core(index), start, reached) - m_BoundingRadius < target + tolerance) ||

@@ -28,6 +28,9 @@ namespace Touchdown.Benchmarks
         readonly Dictionary<IntPtr, int> m_Index = new Dictionary<IntPtr, int>();
         readonly List<Native.Proxy> m_CoreList = new List<Native.Proxy>();
         readonly Native.Proxy[] m_Core;
+        readonly Vector2[] m_BoxMin, m_BoxMax; // each fixture core's box, in table order
+        readonly int[] m_ByMinX; // table indices sorted by the boxes' min x
+        readonly float m_MaxWidth; // the widest box
 
         /// <summary>Builds the level from a fixed seed.</summary>
         public Box2DLevel()
@@ -64,6 +67,61 @@ namespace Touchdown.Benchmarks
             }
 
             m_Core = m_CoreList.ToArray();
+            m_BoxMin = new Vector2[m_Core.Length];
+            m_BoxMax = new Vector2[m_Core.Length];
+            m_ByMinX = new int[m_Core.Length];
+            for (int i = 0; i < m_Core.Length; i++)
+            {
+                CoreBox(m_Core[i], out m_BoxMin[i], out m_BoxMax[i]);
+                m_ByMinX[i] = i;
+                m_MaxWidth = MathF.Max(m_MaxWidth, m_BoxMax[i].X - m_BoxMin[i].X);
+            }
+            Array.Sort(m_ByMinX, (l, r) => m_BoxMin[l].X.CompareTo(m_BoxMin[r].X));
+        }
+
+        /// <summary>
+        /// The table indices of the fixtures whose core's box overlaps <paramref name="lower"/>–<paramref name="upper"/>, from
+        /// the level's own table of boxes (sorted by min x), without a call into Box2D: the same candidates as
+        /// <c>QueryAabb</c> for a static level, cheaper where a caster asks often and finds little.
+        /// </summary>
+        /// <param name="lower">Lower corner (world units).</param>
+        /// <param name="upper">Upper corner (world units).</param>
+        /// <param name="indices">Receives the indices; the count is capped at its length.</param>
+        /// <returns>How many were written.</returns>
+        public int Overlapping(Vector2 lower, Vector2 upper, Span<int> indices)
+        {
+            float key = lower.X - m_MaxWidth;
+            int lo = 0, hi = m_ByMinX.Length;
+            while (lo < hi)
+            {
+                int mid = (lo + hi) >> 1;
+                if (m_BoxMin[m_ByMinX[mid]].X < key)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            int count = 0;
+            for (int k = lo; k < m_ByMinX.Length && count < indices.Length; k++)
+            {
+                int i = m_ByMinX[k];
+                if (m_BoxMin[i].X > upper.X)
+                    break;
+                if (m_BoxMax[i].X >= lower.X && m_BoxMin[i].Y <= upper.Y && m_BoxMax[i].Y >= lower.Y)
+                    indices[count++] = i;
+            }
+            return count;
+        }
+
+        static unsafe void CoreBox(in Native.Proxy core, out Vector2 min, out Vector2 max)
+        {
+            min = new Vector2(float.PositiveInfinity);
+            max = new Vector2(float.NegativeInfinity);
+            for (int k = 0; k < core.Count; k++)
+            {
+                var v = new Vector2(core.V[2 * k], core.V[2 * k + 1]);
+                min = Vector2.Min(min, v);
+                max = Vector2.Max(max, v);
+            }
         }
 
         /// <summary>The Box2D world (static fixtures only, between ghost flights).</summary>
