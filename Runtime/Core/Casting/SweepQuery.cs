@@ -105,7 +105,8 @@ namespace Touchdown
         /// that can follow Box2D's solver piece by piece (<see cref="ReferenceCaster"/>) also answers where that sweep misses
         /// or meets a surface only after the engine would have stopped the probe elsewhere: a probe passing a vertex can be
         /// stopped although its gap never gets below <see cref="Inflation"/>, and the engine takes the earliest stop of all its
-        /// contacts. The hit is then reported at the stop itself (<see cref="CastHit.TimeOfImpactStop"/>).
+        /// contacts. The hit is then reported at the stop itself (<see cref="CastHit.TimeOfImpactStop"/>). The reference caster
+        /// answers tolerances up to 0.1 world units so (Box2D's is 1.25 mm); a larger or non-finite one gets the exact sweep.
         /// </summary>
         public readonly float ImpactTolerance;
 

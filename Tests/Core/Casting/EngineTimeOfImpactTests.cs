@@ -219,5 +219,19 @@ namespace Touchdown.Tests
             Assert.That(plain, Is.False);
             Assert.That(asked, Is.False, $"reported a stop at {hit.Fraction}");
         }
+
+        [TestCase(float.PositiveInfinity)]
+        [TestCase(float.NaN)]
+        [TestCase(1e30f)]
+        [TestCase(-1f)]
+        public void ReferenceCaster_TimeOfImpactQuestionWithAnOddTolerance_AnswersAsTheExactSweep(float tolerance)
+        {
+            // The vertex pass of the first test, whose stop only the solver makes: an unusable tolerance asks the plain sweep.
+            var world = new ReferenceWorld();
+            world.AddEdgeChain(new[] { new Vector2(-1f, 0f), Vector2.Zero });
+            var caster = new ReferenceCaster(world, ProbeShape.Point);
+
+            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, tolerance, 0f, 0f), out _), Is.False);
+        }
     }
 }

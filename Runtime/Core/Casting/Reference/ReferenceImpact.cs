@@ -14,6 +14,9 @@ namespace Touchdown
     /// </summary>
     internal static class ReferenceImpact
     {
+        /// <summary>The largest time-of-impact tolerance answered (world units); larger or non-finite ones ask an ordinary sweep.</summary>
+        internal const float k_MaxTolerance = 0.1f;
+
 
         /// <summary>
         /// Answers the time-of-impact question <paramref name="query"/> with the earliest solver stop before
@@ -36,8 +39,8 @@ namespace Touchdown
             PrimitiveStore store = world.Store;
             PrimitiveBvh index = world.Index;
             Vector2 start = query.Start, end = query.End, d = end - start;
-            if (!(tolerance > 0f) || store.Count == 0 || !(d.LengthSquared() > 0f))
-                return false;
+            if (!(tolerance > 0f) || !(tolerance <= k_MaxTolerance) || store.Count == 0 || !(d.LengthSquared() > 0f))
+                return false; // no question this caster answers (Box2D's tolerance is 1.25 mm): the exact sweep's answer stands
 
             // Every pose the solver measures lies on the sweep, and it stops only where the gap is below T + tolerance: the walk
             // and the culling are an exact sweep's with that inflation up to maxT, whose bounds are never later than the first touch.
