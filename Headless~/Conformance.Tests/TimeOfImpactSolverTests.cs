@@ -91,7 +91,7 @@ namespace Touchdown.Conformance
                 cases++;
                 bool box2d = c.Box2DStops(out float tBox2D);
                 var caster = new ReferenceCaster(c.ReferenceWorld(), c.ReferenceProbe());
-                bool hit = caster.Cast(new SweepQuery(c.Start, c.End, target - tolerance, tolerance, 0f, 0f), out CastHit h) && !h.StartedInside;
+                bool hit = caster.Cast(SweepQuery.TimeOfImpact(c.Start, c.End, target - tolerance, tolerance, 0f, 0f), out CastHit h) && !h.StartedInside;
                 if (hit != box2d)
                 {
                     disagreements++;
@@ -139,7 +139,7 @@ namespace Touchdown.Conformance
                 cases++;
                 int box2d = c.Box2DStops(out float tBox2D);
                 var caster = new ReferenceCaster(c.ReferenceWorld(), c.ReferenceProbe());
-                int surface = caster.Cast(new SweepQuery(c.Start, c.End, target - tolerance, tolerance, 0f, 0f), out CastHit h) && !h.StartedInside
+                int surface = caster.Cast(SweepQuery.TimeOfImpact(c.Start, c.End, target - tolerance, tolerance, 0f, 0f), out CastHit h) && !h.StartedInside
                     ? h.SurfaceId
                     : 0;
                 if (surface != box2d)

@@ -97,7 +97,7 @@ namespace Touchdown.Benchmarks
                 return Ray(start, query.End, out hit);
 
             if (!m_Level.World.Sweep(m_Probe, start, query.End, inflation, query.Conservative, out Native.SweepHit h))
-                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, 1f, -1, out hit);
+                return !query.Conservative && query.ImpactTolerance > 0f && Impact(query, out hit);
             // A time-of-impact question that hits is answered by the sweep alone: Box2D could stop earlier on another fixture the
             // probe passes by a vertex, in the same step (ReferenceCaster looks for that stop; the benchmark measures steps).
             hit = new CastHit(new Vector2(h.Px, h.Py), new Vector2(h.Nx, h.Ny), start + h.Fraction * d, h.Fraction, (int)h.UserId, h.StartedInside != 0);
@@ -105,31 +105,29 @@ namespace Touchdown.Benchmarks
         }
 
         /// <summary>
-        /// The rest of a time-of-impact question (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's time-of-impact solver as
-        /// the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture whose box lies within the target plus the
-        /// tolerance of the sweep up to <paramref name="maxT"/> (the sweep's contact, or 1 where it missed; candidates from the
-        /// level's table of boxes, <see cref="Box2DLevel.Overlapping"/>, no native call) and whose core the probe's path comes
-        /// that near, each gap a <c>b2Distance</c> between the fixture's core and the probe. The earliest stop is reported as it is
-        /// (<see cref="CastHit.TimeOfImpactStop"/>) unless it is on fixture <paramref name="plain"/>, the sweep's contact,
-        /// which then stands.
+        /// The rest of a time-of-impact question whose sweep missed (<see cref="SweepQuery.ImpactTolerance"/>): Box2D's
+        /// time-of-impact solver as the core follows it (<see cref="EngineTimeOfImpact"/>), for every fixture whose box lies
+        /// within the target plus the tolerance of the sweep (candidates from the level's table of boxes,
+        /// <see cref="Box2DLevel.Overlapping"/>, no native call) and whose core the probe's path comes that near, each gap a
+        /// <c>b2Distance</c> between the fixture's core and the probe. The earliest stop is reported as it is
+        /// (<see cref="CastHit.TimeOfImpactStop"/>).
         /// </summary>
-        bool Impact(in SweepQuery query, float maxT, int plain, out CastHit hit)
+        bool Impact(in SweepQuery query, out CastHit hit)
         {
             hit = default;
             float tolerance = query.ImpactTolerance;
             float target = MathF.Max(query.Inflation, 0f) + tolerance;
-            Vector2 start = query.Start, end = query.End, d = end - start, reached = start + maxT * d;
+            Vector2 start = query.Start, end = query.End, d = end - start;
             Vector2 extent = m_HalfExtent + new Vector2(target + tolerance);
-            int found = m_Level.Overlapping(Vector2.Min(start, reached) - extent, Vector2.Max(start, reached) + extent, m_Candidates);
-            float bestT = maxT;
+            int found = m_Level.Overlapping(Vector2.Min(start, end) - extent, Vector2.Max(start, end) + extent, m_Candidates);
+            float bestT = float.PositiveInfinity;
             int best = -1;
             Vector2 bestNormal = default, bestPoint = default;
             for (int i = 0; i < found; i++)
             {
+                // The solver stops only where the gap is below T + tolerance, so not on a fixture the path stays farther from.
                 int index = m_Candidates[i];
-                // The probe never comes within T + tolerance of a fixture far from its path, so the solver cannot stop on it;
-                // the sweep's own fixture is solved only when another one stops first.
-                if (index < 0 || index == plain || !(PathDistance(m_Level.Core(index), start, reached) - m_BoundingRadius < target + tolerance) ||
+                if (!NearPath(m_Level.Core(index), start, d, m_BoundingRadius + target + tolerance) ||
                     !Stops(index, start, end, target, tolerance, out EngineTimeOfImpact solver, out Vector2 point) || !(solver.Fraction < bestT))
                 {
                     continue;
@@ -140,7 +138,7 @@ namespace Touchdown.Benchmarks
                 bestPoint = point;
             }
 
-            if (best < 0 || (plain >= 0 && Stops(plain, start, end, target, tolerance, out EngineTimeOfImpact own, out _) && !(bestT < own.Fraction)))
+            if (best < 0)
                 return false;
             hit = CastHit.TimeOfImpactStop(bestPoint, bestNormal, start + bestT * d, bestT, best + 1);
             return true;
@@ -164,39 +162,25 @@ namespace Touchdown.Benchmarks
             return solver.Stopped;
         }
 
-        /// <summary>Distance from the probe centre's path a → b to a fixture's core outline (0 where the path crosses it).</summary>
-        static unsafe float PathDistance(in Native.Proxy core, Vector2 a, Vector2 b)
+        /// <summary>
+        /// Whether the probe centre's path start → start + d comes within <paramref name="radius"/> of a fixture's core outline:
+        /// the core's closed-form capsule entry (<see cref="CapsuleBound.Entry"/>, never later than the touch) for each edge,
+        /// or for its one point.
+        /// </summary>
+        static unsafe bool NearPath(in Native.Proxy core, Vector2 start, Vector2 d, float radius)
         {
-            float best = float.PositiveInfinity;
             int count = core.Count;
             for (int k = 0; k < count; k++)
             {
-                int next = count == 1 ? k : (k + 1) % count;
+                int next = count <= 2 ? Math.Min(k + 1, count - 1) : (k + 1) % count;
                 var p = new Vector2(core.V[2 * k], core.V[2 * k + 1]);
                 var q = new Vector2(core.V[2 * next], core.V[2 * next + 1]);
-                best = MathF.Min(best, SegmentDistance(a, b, p, q));
+                if (CapsuleBound.Entry(p - start, q - start, radius, d, 1f, out _))
+                    return true;
                 if (count == 2)
                     break;
             }
-            return best;
-        }
-
-        static float SegmentDistance(Vector2 a, Vector2 b, Vector2 p, Vector2 q)
-        {
-            float Cross(Vector2 u, Vector2 v) => u.X * v.Y - u.Y * v.X;
-            Vector2 ab = b - a, pq = q - p;
-            float d1 = Cross(ab, p - a), d2 = Cross(ab, q - a), d3 = Cross(pq, a - p), d4 = Cross(pq, b - p);
-            if (((d1 > 0f && d2 < 0f) || (d1 < 0f && d2 > 0f)) && ((d3 > 0f && d4 < 0f) || (d3 < 0f && d4 > 0f)))
-                return 0f;
-            return MathF.Min(MathF.Min(PointDistance(p, a, b), PointDistance(q, a, b)), MathF.Min(PointDistance(a, p, q), PointDistance(b, p, q)));
-        }
-
-        static float PointDistance(Vector2 x, Vector2 a, Vector2 b)
-        {
-            Vector2 ab = b - a;
-            float len2 = ab.LengthSquared();
-            float u = len2 > 0f ? Math.Clamp(Vector2.Dot(x - a, ab) / len2, 0f, 1f) : 0f;
-            return Vector2.Distance(x, a + u * ab);
+            return false;
         }
 
         bool Ray(Vector2 from, Vector2 to, out CastHit hit)

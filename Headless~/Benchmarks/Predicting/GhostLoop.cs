@@ -51,7 +51,7 @@ namespace Touchdown.Benchmarks
                 {
                     // TOI phase of step n: the sweep gets below T − tolerance → the body stops where the separation is T.
                     casts++;
-                    if (caster.Cast(new SweepQuery(from, to, target - tolerance, tolerance, (float)t0, (float)(t0 + h)), out CastHit deep))
+                    if (caster.Cast(SweepQuery.TimeOfImpact(from, to, target - tolerance, tolerance, (float)t0, (float)(t0 + h)), out CastHit deep))
                     {
                         Vector2 d = to - from;
                         if (deep.IsTimeOfImpactStop) // a caster that follows Box2D's solver reports its stop itself

@@ -18,9 +18,6 @@ namespace Touchdown
 
         public bool SupportsProbe => Inner.SupportsProbe;
 
-        public bool Cast(in SweepQuery query, out CastHit hit) =>
-            Inner.Cast(query.ImpactTolerance > 0f
-                ? new SweepQuery(query.Start, query.End, query.Inflation, query.ImpactTolerance, query.StartTime + Offset, query.EndTime + Offset)
-                : new SweepQuery(query.Start, query.End, query.Inflation, query.Conservative, query.StartTime + Offset, query.EndTime + Offset), out hit);
+        public bool Cast(in SweepQuery query, out CastHit hit) => Inner.Cast(query.ShiftedInTime(Offset), out hit);
     }
 }

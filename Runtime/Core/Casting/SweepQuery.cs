@@ -51,14 +51,8 @@ namespace Touchdown
         /// <param name="inflation">Extra radius around the probe (world units, ≥ 0).</param>
         /// <param name="conservative">True for a conservative "could anything be touched" sweep.</param>
         public SweepQuery(Vector2 start, Vector2 end, float inflation, bool conservative)
+            : this(start, end, inflation, conservative, 0f, 0f, 0f)
         {
-            Start = start;
-            End = end;
-            Inflation = inflation;
-            Conservative = conservative;
-            StartTime = 0f;
-            EndTime = 0f;
-            ImpactTolerance = 0f;
         }
 
         /// <summary>Creates a sweep that also says when the probe travels it (for casters of moving terrain).</summary>
@@ -69,6 +63,11 @@ namespace Touchdown
         /// <param name="startTime">Seconds from the prediction start at <paramref name="start"/>.</param>
         /// <param name="endTime">Seconds from the prediction start at <paramref name="end"/>.</param>
         public SweepQuery(Vector2 start, Vector2 end, float inflation, bool conservative, float startTime, float endTime)
+            : this(start, end, inflation, conservative, startTime, endTime, 0f)
+        {
+        }
+
+        SweepQuery(Vector2 start, Vector2 end, float inflation, bool conservative, float startTime, float endTime, float impactTolerance)
         {
             Start = start;
             End = end;
@@ -76,7 +75,7 @@ namespace Touchdown
             Conservative = conservative;
             StartTime = startTime;
             EndTime = endTime;
-            ImpactTolerance = 0f;
+            ImpactTolerance = impactTolerance;
         }
 
         /// <summary>Creates the continuous-collision question of one physics step (an exact sweep; see <see cref="ImpactTolerance"/>).</summary>
@@ -86,16 +85,13 @@ namespace Touchdown
         /// <param name="impactTolerance">The time-of-impact solver's tolerance (world units, &gt; 0).</param>
         /// <param name="startTime">Seconds from the prediction start at <paramref name="start"/>.</param>
         /// <param name="endTime">Seconds from the prediction start at <paramref name="end"/>.</param>
-        public SweepQuery(Vector2 start, Vector2 end, float inflation, float impactTolerance, float startTime, float endTime)
-        {
-            Start = start;
-            End = end;
-            Inflation = inflation;
-            Conservative = false;
-            StartTime = startTime;
-            EndTime = endTime;
-            ImpactTolerance = impactTolerance;
-        }
+        /// <returns>The exact sweep with <see cref="ImpactTolerance"/> set.</returns>
+        public static SweepQuery TimeOfImpact(Vector2 start, Vector2 end, float inflation, float impactTolerance, float startTime, float endTime) =>
+            new SweepQuery(start, end, inflation, false, startTime, endTime, impactTolerance);
+
+        /// <summary>The same query with both times moved by <paramref name="seconds"/>.</summary>
+        internal SweepQuery ShiftedInTime(float seconds) =>
+            new SweepQuery(Start, End, Inflation, Conservative, StartTime + seconds, EndTime + seconds, ImpactTolerance);
 
         /// <summary>
         /// 0 for an ordinary sweep. Positive (world units) when the solver asks the continuous-collision question of one

@@ -124,7 +124,7 @@ namespace Touchdown
             float target = ToiSeparation(block.Skin);
             float tolerance = Math.Min(k_ToiTolerance, target);
             block.Casts++;
-            bool reaches = caster.Cast(new SweepQuery(a, b, target - tolerance, tolerance, (float)ta, (float)(ta + block.Step)), out CastHit impact);
+            bool reaches = caster.Cast(SweepQuery.TimeOfImpact(a, b, target - tolerance, tolerance, (float)ta, (float)(ta + block.Step)), out CastHit impact);
             // Only a hit at the sweep's start is a start within T − tolerance. A caster that steps its surfaces through the
             // sweep (a rotating mover's frozen-angle pieces, MovingTerrainCaster) can flag a hit inside at a later fraction:
             // the surface reached the probe during the step, a TOI event at that fraction like any other hit.

@@ -93,7 +93,7 @@ namespace Touchdown.Tests
             var caster = new ReferenceCaster(world, ProbeShape.Point);
 
             bool plain = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out _);
-            bool asked = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+            bool asked = caster.Cast(SweepQuery.TimeOfImpact(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
 
             Assert.That(plain, Is.False, "the gap never gets below T − tolerance");
             Assert.That(asked, Is.True);
@@ -114,7 +114,7 @@ namespace Touchdown.Tests
             var caster = new ReferenceCaster(world, ProbeShape.Point);
 
             Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit plain), Is.True);
-            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit asked), Is.True);
+            Assert.That(caster.Cast(SweepQuery.TimeOfImpact(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit asked), Is.True);
             Assert.That(asked.IsTimeOfImpactStop, Is.False);
             Assert.That(asked.Fraction, Is.EqualTo(plain.Fraction));
             Assert.That(asked.Point, Is.EqualTo(plain.Point));
@@ -133,7 +133,7 @@ namespace Touchdown.Tests
             var caster = new ReferenceCaster(world, ProbeShape.Point);
 
             bool plain = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit floor);
-            bool asked = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+            bool asked = caster.Cast(SweepQuery.TimeOfImpact(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
 
             Assert.That(plain, Is.True);
             Assert.That(floor.Fraction, Is.EqualTo(0.96f).Within(1e-3f), "the floor's plain contact");
@@ -155,7 +155,7 @@ namespace Touchdown.Tests
             var caster = new ReferenceCaster(world, ProbeShape.Point);
 
             Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, false), out CastHit plain), Is.True);
-            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit asked), Is.True);
+            Assert.That(caster.Cast(SweepQuery.TimeOfImpact(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit asked), Is.True);
             Assert.That(plain.SurfaceId, Is.EqualTo(step));
             Assert.That(asked.IsTimeOfImpactStop, Is.False);
             Assert.That(asked.Fraction, Is.EqualTo(plain.Fraction));
@@ -177,7 +177,7 @@ namespace Touchdown.Tests
             var end = new Vector2(-0.003f, 0.003f);
 
             bool plain = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, false), out _);
-            bool asked = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+            bool asked = caster.Cast(SweepQuery.TimeOfImpact(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
 
             Assert.That(plain, Is.False, "the gap never gets below T − tolerance");
             Assert.That(asked, Is.False, $"stopped at {hit.Fraction}");
@@ -192,8 +192,8 @@ namespace Touchdown.Tests
             var caster = new ReferenceCaster(world, ProbeShape.Point);
             var mirror = new Vector2(1f, -1f);
 
-            bool fromFront = caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
-            bool fromBehind = caster.Cast(new SweepQuery(s_Start * mirror, s_End * mirror, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out _);
+            bool fromFront = caster.Cast(SweepQuery.TimeOfImpact(s_Start, s_End, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+            bool fromBehind = caster.Cast(SweepQuery.TimeOfImpact(s_Start * mirror, s_End * mirror, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out _);
 
             Assert.That(fromFront && hit.IsTimeOfImpactStop, Is.True);
             Assert.That(fromBehind, Is.False);
@@ -214,7 +214,7 @@ namespace Touchdown.Tests
             Vector2 start = 0.23f * up + 0.05f * along, end = (k_Target - 0.5f * k_Tolerance) * up + 0.02f * along;
 
             bool plain = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, false), out _);
-            bool asked = caster.Cast(new SweepQuery(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
+            bool asked = caster.Cast(SweepQuery.TimeOfImpact(start, end, k_Target - k_Tolerance, k_Tolerance, 0f, 0f), out CastHit hit);
 
             Assert.That(plain, Is.False);
             Assert.That(asked, Is.False, $"reported a stop at {hit.Fraction}");
@@ -231,7 +231,7 @@ namespace Touchdown.Tests
             world.AddEdgeChain(new[] { new Vector2(-1f, 0f), Vector2.Zero });
             var caster = new ReferenceCaster(world, ProbeShape.Point);
 
-            Assert.That(caster.Cast(new SweepQuery(s_Start, s_End, k_Target - k_Tolerance, tolerance, 0f, 0f), out _), Is.False);
+            Assert.That(caster.Cast(SweepQuery.TimeOfImpact(s_Start, s_End, k_Target - k_Tolerance, tolerance, 0f, 0f), out _), Is.False);
         }
     }
 }

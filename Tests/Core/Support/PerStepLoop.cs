@@ -42,7 +42,7 @@ namespace Touchdown.Tests
                     return step;
                 casts++;
                 if (settings.CollisionDetection == CollisionDetection.Continuous
-                    && caster.Cast(new SweepQuery(from, to, target - tolerance, tolerance, 0f, 0f), out hit))
+                    && caster.Cast(SweepQuery.TimeOfImpact(from, to, target - tolerance, tolerance, 0f, 0f), out hit))
                 {
                     // Where the TOI phase stops the body: the caster's own stop, or the sweep's contact at T.
                     if (!hit.IsTimeOfImpactStop)

@@ -9,14 +9,13 @@ namespace Touchdown
     /// target plus the tolerance of, with the gap measured as the exact sweep measures contact (the distance from the probe
     /// centre to the primitive's core grown by the probe's core, less both radii). The engine's TOI phase takes the earliest
     /// stop of all contacts, so the earliest stop strictly inside the sweep (on the front of a one-sided chain) is the
-    /// answer: where the exact sweep missed, and also where it met a primitive but the solver stops the probe on another one
-    /// first (a pass by a vertex before a plain contact later in the step). No allocation: everything lives on the stack.
+    /// answer: where the exact sweep missed, and also where it met a primitive but the solver stops the probe on another
+    /// shape first (a pass by a vertex before a plain contact later in the step). No allocation: everything lives on the stack.
     /// </summary>
     internal static class ReferenceImpact
     {
         /// <summary>The largest time-of-impact tolerance answered (world units); larger or non-finite ones ask an ordinary sweep.</summary>
         internal const float k_MaxTolerance = 0.1f;
-
 
         /// <summary>
         /// Answers the time-of-impact question <paramref name="query"/> with the earliest solver stop before
@@ -87,8 +86,9 @@ namespace Touchdown
                 {
                     for (int child = node.First; child <= node.First + 1; child++)
                     {
-                        if ((plainSurface == 0 || capsules[child].SingleSurface != plainSurface) && ReferenceQuery.ChildEntry(ref nodes[child], ref capsules[child], start, reach, inv, core, coreCount, acrossCore, radius, d, maxT,
-                                reachMax, out _))
+                        if ((plainSurface == 0 || capsules[child].SingleSurface != plainSurface) &&
+                            ReferenceQuery.ChildEntry(ref nodes[child], ref capsules[child], start, reach, inv, core, coreCount, acrossCore, radius, d,
+                                maxT, reachMax, out _))
                         {
                             stack[top++] = child;
                         }
@@ -106,8 +106,8 @@ namespace Touchdown
                         continue;
                     }
 
-                    // The contact's own primitive is solved only if another one stops first (the usual case is none).
-                    if (p == plainPrimitive || !Stops(store, p, probe.Radius, start, d, clipReach, target, tolerance, core, coreCount, piece, moved, sum,
+                    // The contact's own primitive (skipped with its shape) is solved below, only if another one stops first.
+                    if (!Stops(store, p, probe.Radius, start, d, clipReach, target, tolerance, core, coreCount, piece, moved, sum,
                             out EngineTimeOfImpact solver, out int n) || !(solver.Fraction < bestT))
                     {
                         continue;
